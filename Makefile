@@ -1,0 +1,47 @@
+# quadlab — the README's commands: `make serve` (start the platform), `make test` (every test).
+PY      ?= python3
+VENV    := .venv
+BIN     := $(VENV)/bin
+STAMP   := $(VENV)/.installed
+WEBDEPS := web/node_modules/.installed
+PORT    ?= 8000
+
+.PHONY: run serve test test-py test-web e2e bench web-build lock
+
+$(STAMP): pyproject.toml requirements.lock
+	$(PY) -m venv $(VENV)
+	$(BIN)/python -m pip install -q --upgrade pip uv
+	$(BIN)/uv pip install -q --python $(BIN)/python -r requirements.lock
+	$(BIN)/uv pip install -q --python $(BIN)/python --no-deps -e .
+	touch $@
+
+$(WEBDEPS): web/package.json web/package-lock.json
+	cd web && npm ci --no-audit --no-fund
+	touch $@
+
+web-build: $(WEBDEPS)
+	cd web && npm run build
+
+run: $(STAMP)
+	$(BIN)/quadlab example 2 | $(BIN)/quadlab run -
+
+serve: $(STAMP) web-build
+	$(BIN)/quadlab serve --host 127.0.0.1 --port $(PORT)
+
+test: test-py test-web e2e
+
+test-py: $(STAMP)
+	$(BIN)/lint-imports
+	$(BIN)/pytest
+
+test-web: $(WEBDEPS)
+	cd web && npm test
+
+e2e: $(STAMP) web-build
+	cd web && npm run e2e
+
+bench: $(STAMP)
+	$(BIN)/python benchmarks/bench_engine.py
+
+lock:
+	uv pip compile pyproject.toml --extra test --extra bench -o requirements.lock

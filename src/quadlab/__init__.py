@@ -1,0 +1,6 @@
+"""quadlab — low-gravity quadruped robot virtual simulation laboratory."""
+from quadlab.engine.result import dumps
+from quadlab.engine.simulate import simulate
+
+__version__ = "0.1.0"
+__all__ = ["simulate", "dumps", "__version__"]
