@@ -1,0 +1,396 @@
+"""Physically consistent extensions E1–E5 (SPEC §5), reported beside the textbook numbers.
+
+They never change a textbook value. Pure numpy, vectorised over the evaluated samples (leading
+axis n); the only per-sample loop is the QP solve of E1 for the feasible samples whose
+minimum-norm forces violate a friction or unilateral inequality. SI inside; the returned
+``timeseries`` is in the SPEC §6.4 output units (mm, N, N·m).
+"""
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+
+from .dynamics import force_in_F, gravity_torques, jacobian_torques
+from .stability import support_margin
+
+__all__ = [
+    "extensions",
+    "slope_zmp",
+    "slope_plane_margin",
+    "required_force",
+    "mu_required",
+    "balance_equalities",
+    "min_norm_forces",
+    "pyramid_inequalities",
+    "solve_friction_qp",
+]
+
+
+def _slope_axes(theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Unit vectors t (up-slope), y (lateral), n (normal) of SPEC §3.2 in ΣB."""
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([c, 0.0, s]), np.array([0.0, 1.0, 0.0]), np.array([-s, 0.0, c])
+
+
+def _active_legs(swing_leg: np.ndarray) -> np.ndarray:
+    """Support mask, shape (n, 4): every leg except the swing leg."""
+    return np.arange(1, 5)[None, :] != np.asarray(swing_leg)[:, None]
+
+
+# SPEC §5.3 — E3 slope-plane ZMP
+def slope_zmp(p_c, p_c_dd, g, theta) -> tuple[np.ndarray, np.ndarray]:
+    """Point-mass ZMP on the slope plane ``z = x tan(theta)`` (SPEC §5.3).
+
+    Parameters
+    ----------
+    p_c : array_like, shape (n, 3)
+        Whole-body CoM in ΣB [m].
+    p_c_dd : array_like, shape (n, 3)
+        CoM acceleration [m/s²].
+    g : float
+        Gravity magnitude [m/s²].
+    theta : float
+        Slope angle [rad].
+
+    Returns
+    -------
+    zmp : ndarray, shape (n, 3)
+        ``p_c - lambda (x_dd, y_dd, z_dd + g)`` [m]; NaN where the denominator is ``<= 0``.
+    denominator : ndarray, shape (n,)
+        ``z_dd + g - x_dd tan(theta)`` [m/s²].
+    """
+    p_c = np.asarray(p_c, dtype=float)
+    p_c_dd = np.asarray(p_c_dd, dtype=float)
+    tan = np.tan(theta)
+    d = p_c_dd + np.array([0.0, 0.0, g])
+    den = d[:, 2] - d[:, 0] * tan
+    ok = den > 0
+    lam = np.where(ok, (p_c[:, 2] - p_c[:, 0] * tan) / np.where(ok, den, 1.0), np.nan)
+    return p_c - lam[:, None] * d, den
+
+
+# SPEC §5.3 — in-plane margin: §4.17 in slope coordinates (u, v) = (x cos θ + z sin θ, y)
+def slope_plane_margin(feet_B, swing_leg, point_B, theta) -> np.ndarray:
+    """Signed margin of a point on the slope plane, measured in the plane (SPEC §5.3).
+
+    Parameters
+    ----------
+    feet_B : array_like, shape (n, 4, 3)
+        Foot positions in ΣB [m].
+    swing_leg : array_like of int, shape (n,)
+        0 = quadrilateral 1-2-4-3, else the leg removed from it.
+    point_B : array_like, shape (n, 3)
+        The point tested (E3 ZMP) [m]; NaN rows give NaN.
+    theta : float
+        Slope angle [rad].
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        sigma in slope coordinates [m], positive inside.
+    """
+    feet_B = np.asarray(feet_B, dtype=float)
+    point_B = np.asarray(point_B, dtype=float)
+    c, s = np.cos(theta), np.sin(theta)
+    feet_uv = np.stack([feet_B[..., 0] * c + feet_B[..., 2] * s, feet_B[..., 1]], axis=-1)
+    pt_uv = np.stack([point_B[:, 0] * c + point_B[:, 2] * s, point_B[:, 1]], axis=-1)
+    return support_margin(feet_uv, np.asarray(swing_leg, dtype=np.intp), pt_uv)
+
+
+# SPEC §5.1 — F_req = M_tot (p_c_dd + g z)
+def required_force(p_c_dd, M_tot, g) -> np.ndarray:
+    """Total ground reaction the point-mass model requires, ``M_tot (p_c_dd + g z)`` [N], (n, 3)."""
+    return M_tot * (np.asarray(p_c_dd, dtype=float) + np.array([0.0, 0.0, g]))
+
+
+# SPEC §5.1 — mu_req
+def mu_required(F_req, theta) -> np.ndarray:
+    """Closed-form required friction ``|t·F| / (n·F)`` (SPEC §5.1), NaN where ``n·F <= 0``.
+
+    Parameters
+    ----------
+    F_req : array_like, shape (n, 3)
+        Required total force [N].
+    theta : float
+        Slope angle [rad].
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        mu_req [-].
+    """
+    t, _, nrm = _slope_axes(theta)
+    F_req = np.asarray(F_req, dtype=float)
+    Fn = F_req @ nrm
+    ok = Fn > 0
+    return np.where(ok, np.abs(F_req @ t) / np.where(ok, Fn, 1.0), np.nan)
+
+
+def _skew(r: np.ndarray) -> np.ndarray:
+    """``[r]_x`` with ``[r]_x f = r × f``; r shape (..., 3) -> (..., 3, 3)."""
+    z = np.zeros(r.shape[:-1])
+    x, y, w = r[..., 0], r[..., 1], r[..., 2]
+    return np.stack([np.stack([z, -w, y], -1), np.stack([w, z, -x], -1), np.stack([-y, x, z], -1)], -2)
+
+
+# SPEC §5.1 — the six equalities A_eq f = b_eq
+def balance_equalities(feet_B, swing_leg, p_c, F_req) -> tuple[np.ndarray, np.ndarray]:
+    """Force and moment balance of E1 over all four legs, swing-leg columns zeroed (SPEC §5.1).
+
+    Parameters
+    ----------
+    feet_B : array_like, shape (n, 4, 3)
+        Foot positions in ΣB [m].
+    swing_leg : array_like of int, shape (n,)
+        0 = none, else the swing leg 1..4 (its columns are zero).
+    p_c : array_like, shape (n, 3)
+        CoM [m].
+    F_req : array_like, shape (n, 3)
+        Required force [N].
+
+    Returns
+    -------
+    A_eq : ndarray, shape (n, 6, 12)
+        Rows: ``sum f_i`` (3) and ``sum (P_i - p_c) × f_i`` (3); columns: ``f_1..f_4`` stacked.
+    b_eq : ndarray, shape (n, 6)
+        ``(F_req, 0)`` [N, N·m].
+    """
+    feet_B = np.asarray(feet_B, dtype=float)
+    p_c = np.asarray(p_c, dtype=float)
+    n = feet_B.shape[0]
+    act = _active_legs(swing_leg).astype(float)[:, :, None, None]          # (n, 4, 1, 1)
+    top = np.broadcast_to(np.eye(3), (n, 4, 3, 3)) * act
+    bottom = _skew(feet_B - p_c[:, None, :]) * act                         # (n, 4, 3, 3)
+    blocks = np.concatenate([top, bottom], axis=2)                         # (n, 4, 6, 3)
+    A_eq = np.transpose(blocks, (0, 2, 1, 3)).reshape(n, 6, 12)
+    b_eq = np.concatenate([np.asarray(F_req, dtype=float), np.zeros((n, 3))], axis=1)
+    return A_eq, b_eq
+
+
+def min_norm_forces(A_eq, b_eq) -> np.ndarray:
+    """Minimum-norm solution ``A^T (A A^T)^{-1} b`` of the equalities, batched; shape (n, 4, 3) [N]."""
+    A_eq = np.asarray(A_eq, dtype=float)
+    y = np.linalg.solve(A_eq @ np.swapaxes(A_eq, 1, 2), np.asarray(b_eq, dtype=float)[..., None])
+    return (np.swapaxes(A_eq, 1, 2) @ y)[..., 0].reshape(-1, 4, 3) + 0.0  # no -0.0
+
+
+# SPEC §5.1 — 4-sided friction pyramid in slope axes, f_n >= 0
+def pyramid_inequalities(theta, mu) -> np.ndarray:
+    """Rows ``G`` of ``G f <= 0`` for one foot: -f_n, ±f_t - mu f_n, ±f_y - mu f_n; shape (5, 3)."""
+    t, y, nrm = _slope_axes(theta)
+    return np.stack([-nrm, t - mu * nrm, -t - mu * nrm, y - mu * nrm, -y - mu * nrm])
+
+
+def _pyramid_ok(f_B: np.ndarray, active: np.ndarray, theta: float, mu: float) -> np.ndarray:
+    """True where every active foot satisfies the pyramid exactly (no tolerance); (n,)."""
+    viol = np.einsum("kj,nij->nik", pyramid_inequalities(theta, mu), f_B)  # (n, 4, 5)
+    return np.all((viol <= 0.0) | ~active[..., None], axis=(1, 2))
+
+
+def solve_friction_qp(A_eq, b_eq, active, theta, mu, scale) -> tuple[np.ndarray, str]:
+    """One E1 QP, ``min ½ Σ‖f_i‖²`` s.t. balance and friction pyramids, by Clarabel (SPEC §5.1).
+
+    Parameters
+    ----------
+    A_eq : ndarray, shape (6, 12)
+        Equalities over the four legs.
+    b_eq : ndarray, shape (6,)
+        Right-hand side [N, N·m].
+    active : ndarray, shape (4,) bool
+        Support legs (the others get zero force).
+    theta, mu : float
+        Slope angle [rad], friction coefficient [-].
+    scale : float
+        Force scale [N] (``M_tot g``); the problem is solved in units of it.
+
+    Returns
+    -------
+    f : ndarray, shape (4, 3)
+        Optimal forces [N] (zeros for inactive legs).
+    status : str
+        Clarabel's status.
+    """
+    import clarabel
+    from scipy import sparse
+
+    legs = np.flatnonzero(active)
+    cols = (3 * legs[:, None] + np.arange(3)).ravel()
+    m = legs.size
+    A = A_eq[:, cols]
+    G = np.kron(np.eye(m), pyramid_inequalities(theta, mu))               # (5m, 3m)
+    P = sparse.identity(3 * m, format="csc")
+    q = np.zeros(3 * m)
+    Acon = sparse.csc_matrix(np.vstack([A, G]))
+    bcon = np.concatenate([b_eq / scale, np.zeros(5 * m)])
+    settings = clarabel.DefaultSettings()
+    settings.verbose = False
+    settings.tol_gap_abs = settings.tol_gap_rel = 1e-12
+    settings.tol_feas = 1e-12
+    settings.tol_ktratio = 1e-10
+    solver = clarabel.DefaultSolver(P, q, Acon, bcon,
+                                    [clarabel.ZeroConeT(6), clarabel.NonnegativeConeT(5 * m)], settings)
+    sol = solver.solve()
+    f = np.zeros(12)
+    f[cols] = np.asarray(sol.x) * scale
+    return f.reshape(4, 3), str(sol.status)
+
+
+def _nan_where(a: np.ndarray, mask: np.ndarray) -> np.ndarray:
+    out = np.array(a, dtype=float, copy=True)
+    out[mask] = np.nan
+    return out
+
+
+def _max_or_none(a: np.ndarray) -> float | None:
+    a = a[~np.isnan(a)]
+    return float(a.max()) if a.size else None
+
+
+def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint_torque,
+               *, M_tot, m1, m2, L1, L2, g, mu, theta) -> dict[str, Any]:
+    """E1–E5 over the evaluated samples (SPEC §5, §6.4).
+
+    Parameters
+    ----------
+    t_s : array_like, shape (n,)
+        Sample times [s].
+    feet_B : array_like, shape (n, 4, 3)
+        Foot positions P_i in ΣB [m]; leg i at index i-1.
+    p_c, p_c_dd : array_like, shape (n, 3)
+        Whole-body CoM [m] and its acceleration [m/s²] (central differences, §4.14).
+    swing_leg : array_like of int, shape (n,)
+        0 = none, else the swing leg 1..4.
+    alpha, beta : array_like, shape (n, 4)
+        Joint angles [rad].
+    phi : array_like, shape (n,)
+        Body pitch [rad].
+    f_B : array_like, shape (n, 4, 3)
+        Textbook contact forces ``{}^B f_i`` [N] (§4.23/§4.24).
+    joint_torque : array_like, shape (n, 4, 2)
+        Textbook joint torques [N·m] (§4.22 for the swing leg).
+    M_tot, m1, m2 : float
+        Total, thigh and shank masses [kg].
+    L1, L2 : float
+        Link lengths [m].
+    g : float
+        Gravity magnitude [m/s²].
+    mu : float
+        Friction coefficient [-].
+    theta : float
+        Slope angle [rad].
+
+    Returns
+    -------
+    dict
+        ``"timeseries"``: the SPEC §6.4 keys in output units (mm, N, N·m) as numpy arrays, NaN
+        where a float value is null, plus ``"_null"``: bool (n,) mask of the lift-off samples
+        (``z_dd + g <= 0``, §4.15), whose E1/E3 entries (bools included) and support-leg E4
+        torques are null. At a non-lift-off sample with a non-positive E3 denominator (§5.3)
+        ``zmp_slope_mm``, ``margin_slope_plane_mm`` and ``mu_required`` are NaN, ``slip`` is
+        true, ``qp_feasible`` false and the forces are the minimum-norm fallback.
+        ``"summary"``: the §6.4 summary keys as plain Python values (None where no sample).
+    """
+    t_s = np.asarray(t_s, dtype=float)
+    feet_B = np.asarray(feet_B, dtype=float)
+    p_c = np.asarray(p_c, dtype=float)
+    p_c_dd = np.asarray(p_c_dd, dtype=float)
+    swing_leg = np.asarray(swing_leg).astype(np.intp)
+    alpha = np.asarray(alpha, dtype=float)
+    beta = np.asarray(beta, dtype=float)
+    phi = np.asarray(phi, dtype=float)
+    f_B = np.asarray(f_B, dtype=float)
+    joint_torque = np.asarray(joint_torque, dtype=float)
+    n = t_s.shape[0]
+    for name, arr, shape in (("feet_B", feet_B, (n, 4, 3)), ("p_c", p_c, (n, 3)),
+                             ("p_c_dd", p_c_dd, (n, 3)), ("swing_leg", swing_leg, (n,)),
+                             ("alpha", alpha, (n, 4)), ("beta", beta, (n, 4)), ("phi", phi, (n,)),
+                             ("f_B", f_B, (n, 4, 3)), ("joint_torque", joint_torque, (n, 4, 2))):
+        if arr.shape != shape:
+            raise ValueError(f"expected {name} with shape {shape}, got {arr.shape}")
+
+    active = _active_legs(swing_leg)                                        # (n, 4)
+    is_swing = ~active
+    lift_off = p_c_dd[:, 2] + g <= 0.0                                      # §4.15
+
+    # E3 — slope ZMP and in-plane margin (§5.3)
+    zmp_s, den = slope_zmp(p_c, p_c_dd, g, theta)
+    e3_null = lift_off | ~(den > 0)
+    zmp_s[e3_null] = np.nan
+    margin_s = slope_plane_margin(feet_B, swing_leg, np.where(e3_null[:, None], 0.0, zmp_s), theta)
+    margin_s = _nan_where(margin_s, e3_null)
+    inside = np.where(e3_null, False, margin_s > 0)
+
+    # E1 — closed-form slip test, minimum-norm forces, QP where feasible (§5.1)
+    F_req = required_force(p_c_dd, M_tot, g)
+    mu_req = _nan_where(mu_required(F_req, theta), e3_null)
+    slip = np.where(e3_null, True, ~(mu_req <= mu))                         # NaN -> slip
+    feasible = ~e3_null & (mu_req <= mu) & inside
+    A_eq, b_eq = balance_equalities(feet_B, swing_leg, p_c, F_req)
+    f_qp = min_norm_forces(A_eq, b_eq)                                      # (n, 4, 3)
+    # The min-norm f minimises ½Σ‖f_i‖² under the equalities alone, a relaxation of the QP (same
+    # objective, fewer constraints). Where it also satisfies every pyramid inequality it is
+    # feasible for the QP and no feasible point can do better, so it IS the (unique) QP optimum.
+    need_qp = feasible & ~_pyramid_ok(f_qp, active, theta, mu)
+    scale = M_tot * g
+    for j in np.flatnonzero(need_qp):
+        f_j, status = solve_friction_qp(A_eq[j], b_eq[j], active[j], theta, mu, scale)
+        resid = np.abs(A_eq[j] @ f_j.ravel() - b_eq[j]).max()
+        if status not in ("Solved", "AlmostSolved") or resid >= 1e-6 * scale:
+            raise RuntimeError(f"E1 QP failed at t = {t_s[j]:.6g} s (sample {j}): status {status}, "
+                               f"equality residual {resid:.3g} N")
+        f_qp[j] = f_j
+    f_qp[is_swing] = 0.0
+    _, _, nrm = _slope_axes(theta)
+    f_n = f_qp @ nrm                                                        # (n, 4)
+    unilateral_ok = feasible | np.all((f_n >= 0.0) | is_swing, axis=1)
+    f_qp[lift_off] = np.nan
+
+    # E2 / E4 — actuator torques in one sign convention, with link weight (§5.2, §5.4)
+    G_phi = gravity_torques(alpha, beta, m1, m2, L1, L2, g, phi[:, None])   # (n, 4, 2)
+    G_0 = gravity_torques(alpha, beta, m1, m2, L1, L2, g, 0.0)
+    tau_swing = joint_torque - G_0 + G_phi                                  # E2 (swing leg only)
+    tau_support = G_phi - jacobian_torques(alpha, beta, force_in_F(np.nan_to_num(f_qp), phi), L1, L2)
+    tau_support[lift_off] = np.nan
+    tau_act = np.where(is_swing[..., None], tau_swing, tau_support)
+
+    # E5 — diagnostics of the textbook forces (§5.5)
+    vertical_negative = np.any((f_B[..., 2] < 0.0) & active, axis=1)
+    horizontal_residual = f_B[..., 0].sum(axis=1)
+
+    null = lift_off
+    ts = {
+        "zmp_slope_mm": zmp_s * 1e3,
+        "margin_slope_plane_mm": margin_s * 1e3,
+        "mu_required": mu_req,
+        "slip": np.where(null, False, slip),
+        "qp_feasible": np.where(null, False, feasible),
+        "qp_contact_force_B_N": f_qp,
+        "unilateral_ok": np.where(null, False, unilateral_ok),
+        "actuator_torque_Nm": tau_act,
+        "vertical_force_negative": vertical_negative,
+        "horizontal_force_residual_N": horizontal_residual,
+        "_null": null,
+    }
+
+    valid = ~null
+    slip_valid = slip & valid
+    first_slip = np.flatnonzero(slip_valid)
+    margins_mm = ts["margin_slope_plane_mm"][~np.isnan(ts["margin_slope_plane_mm"])]
+    if n:
+        abs_tau = np.abs(tau_act)
+        has = ~np.all(np.isnan(abs_tau), axis=0)                            # (4, 2)
+        peak = np.where(has, np.nanmax(np.where(np.isnan(abs_tau), -np.inf, abs_tau), axis=0), np.nan)
+        peak_list = [[None if np.isnan(v) else float(v) for v in row] for row in peak]
+    else:
+        peak_list = None
+    summary = {
+        "slip_any": bool(slip_valid.any()),
+        "first_slip_t_s": float(t_s[first_slip[0]]) if first_slip.size else None,
+        "mu_required_max": _max_or_none(mu_req),
+        "min_margin_slope_plane_mm": float(margins_mm.min()) if margins_mm.size else None,
+        "fell_slope_zmp": bool((margins_mm <= 0).any()),
+        "vertical_force_negative_any": bool(vertical_negative.any()),
+        "peak_abs_actuator_torque_Nm": peak_list,
+    }
+    return {"timeseries": ts, "summary": summary}
