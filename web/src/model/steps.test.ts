@@ -1,0 +1,58 @@
+import { describe, expect, it } from "vitest";
+import { advance, afterRun, canOpen, designChanged, goTo, initialStepState, progress, sendBack, STEP_IDS, stepNumber } from "./steps";
+
+function walkTo(n: number) {
+  let s = initialStepState();
+  for (let i = 0; i < n; i++) {
+    if (STEP_IDS[i] === "gait") s = afterRun(s, "completed");
+    s = advance(s);
+  }
+  return s;
+}
+
+describe("steps", () => {
+  it("has the 13 steps of the issue, numbered from 1", () => {
+    expect(STEP_IDS.length).toBe(13);
+    expect(stepNumber("intro")).toBe(1);
+    expect(stepNumber("instruments")).toBe(4);
+    expect(stepNumber("report")).toBe(13);
+  });
+
+  it("refuses to skip ahead and allows going back", () => {
+    const s = initialStepState();
+    expect(canOpen(s, "frame")).toBe(false);
+    expect(goTo(s, "frame").current).toBe("intro");
+    const s3 = walkTo(3); // intro, environment, frame saved; now at instruments
+    expect(s3.current).toBe("instruments");
+    expect(canOpen(s3, "environment")).toBe(true);
+    expect(goTo(s3, "environment").current).toBe("environment");
+  });
+
+  it("needs a simulation before the result steps", () => {
+    let s = initialStepState();
+    for (let i = 0; i < 6; i++) s = advance(s); // through gait without a run
+    expect(s.current).toBe("masses");
+    const back = goTo(s, "frame");
+    expect(canOpen(back, "masses")).toBe(false);
+    expect(canOpen(afterRun(back, "completed"), "masses")).toBe(true);
+  });
+
+  it("counts progress as saved steps over 13", () => {
+    expect(progress(initialStepState())).toBe(0);
+    expect(progress(walkTo(13))).toBeCloseTo(13 / 13);
+    expect(progress(walkTo(4))).toBeCloseTo(4 / 13);
+  });
+
+  it("sends a fallen robot back to the instruments and an unreachable one to the frame", () => {
+    const s = walkTo(11);
+    expect(sendBack(afterRun(s, "fell")).current).toBe("instruments");
+    expect(sendBack(afterRun(s, "unreachable")).current).toBe("frame");
+    expect(sendBack(afterRun(s, "completed")).current).toBe(s.current);
+  });
+
+  it("drops the result steps when the design changes", () => {
+    const s = designChanged(walkTo(9));
+    expect(s.runStatus).toBeNull();
+    expect(s.done).toEqual(["intro", "environment", "frame", "instruments", "legs", "gait"]);
+  });
+});

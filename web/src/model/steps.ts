@@ -1,0 +1,105 @@
+// The 13 steps of the student's experiment (issue #3) and the rules that move between them.
+
+export const STEP_IDS = [
+  "intro",
+  "environment",
+  "frame",
+  "instruments",
+  "legs",
+  "gait",
+  "masses",
+  "kinematics",
+  "walk",
+  "stability",
+  "dynamics",
+  "result",
+  "report",
+] as const;
+export type StepId = (typeof STEP_IDS)[number];
+
+/** Steps whose questions are asked (quiz topics of the server's bank). */
+export const QUIZ_STEPS: readonly StepId[] = ["masses", "kinematics", "stability", "dynamics"];
+/** Input steps whose fields make the design. */
+export const INPUT_STEPS: readonly StepId[] = ["environment", "frame", "instruments", "legs", "gait"];
+/** The geometry steps an unreachable run sends the student back to (SPEC §4.26). */
+export const GEOMETRY_STEPS: readonly StepId[] = ["environment", "frame", "legs", "gait"];
+/** The first step after which the design must have been simulated. */
+export const FIRST_RESULT_STEP: StepId = "masses";
+
+export const stepIndex = (id: StepId): number => STEP_IDS.indexOf(id);
+export const stepNumber = (id: StepId): number => stepIndex(id) + 1;
+
+export type RunStatus = "completed" | "fell" | "unreachable";
+
+export interface StepState {
+  current: StepId;
+  /** Steps the student has saved (visited and left with valid inputs). */
+  done: StepId[];
+  /** Status of the latest simulation of the current design (null: not run, or design changed since). */
+  runStatus: RunStatus | null;
+}
+
+export function initialStepState(): StepState {
+  return { current: "intro", done: [], runStatus: null };
+}
+
+/** Progress 0..1 across the steps: saved steps over all steps. */
+export function progress(state: StepState): number {
+  return state.done.length / STEP_IDS.length;
+}
+
+/**
+ * May the student open step `to`? Going back is always allowed; going forward only to a step
+ * whose every earlier step is saved; result steps also need a simulated design.
+ */
+export function canOpen(state: StepState, to: StepId): boolean {
+  const i = stepIndex(to);
+  if (i <= stepIndex(state.current)) return true;
+  for (const s of STEP_IDS.slice(0, i)) if (!state.done.includes(s)) return false;
+  if (i >= stepIndex(FIRST_RESULT_STEP) && state.runStatus === null) return false;
+  return true;
+}
+
+/** Mark the current step saved and move to the next one. */
+export function advance(state: StepState): StepState {
+  const i = stepIndex(state.current);
+  const done = state.done.includes(state.current) ? state.done : [...state.done, state.current];
+  const next = STEP_IDS[Math.min(i + 1, STEP_IDS.length - 1)];
+  return { ...state, done, current: next };
+}
+
+/** Open a step if allowed (the state is returned unchanged otherwise). */
+export function goTo(state: StepState, to: StepId): StepState {
+  return canOpen(state, to) ? { ...state, current: to } : state;
+}
+
+/**
+ * Changing the design invalidates the simulation: result steps are no longer "done" and
+ * must be redone (quiz points already earned stay on the server).
+ */
+export function designChanged(state: StepState): StepState {
+  const first = stepIndex(FIRST_RESULT_STEP);
+  return {
+    ...state,
+    runStatus: null,
+    done: state.done.filter((s) => stepIndex(s) < first),
+  };
+}
+
+/** Where a run of this status sends the student (SPEC §4.26), or null to go on. */
+export function sendBackStep(status: RunStatus): StepId | null {
+  if (status === "fell") return "instruments";
+  if (status === "unreachable") return "frame";
+  return null;
+}
+
+/** Record a run's status (the student goes on to the result steps and sees it there). */
+export function afterRun(state: StepState, status: RunStatus): StepState {
+  return { ...state, runStatus: status };
+}
+
+/** Send the student back after a fall or an unreachable run (quiz points stay on the server). */
+export function sendBack(state: StepState): StepState {
+  const back = state.runStatus ? sendBackStep(state.runStatus) : null;
+  return back ? { ...state, current: back } : state;
+}

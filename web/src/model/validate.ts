@@ -1,0 +1,242 @@
+// Live validation of the input document as it is typed (SPEC §2 ranges, §2.12 codes).
+// The server validates again; its errors are shown by field the same way.
+import { INSTRUMENTS, SECTION_PARAMS, type InstrumentKey } from "./catalog";
+import type { InputDocument } from "./document";
+import { UNITS, type UnitKey } from "./units";
+
+const TOL = 1e-9; // SPEC §2.11 boundary tolerance, in input units
+
+export interface Range {
+  lo: number;
+  hi: number;
+  loOpen?: boolean;
+  hiOpen?: boolean;
+  unit: UnitKey;
+}
+
+export interface FieldError {
+  field: string;
+  code: string;
+  message: string;
+  message_en: string;
+}
+
+/** "600 – 1200 mm" for a closed range, "(0, 1)" or "(0, 210] mm" with open ends. */
+export function rangeText(r: Range, digits = 6): string {
+  const f = (v: number) => String(Number(v.toFixed(digits)));
+  const u = UNITS[r.unit] ? ` ${UNITS[r.unit]}` : "";
+  if (!r.loOpen && !r.hiOpen) return `${f(r.lo)} – ${f(r.hi)}${u}`;
+  return `${r.loOpen ? "(" : "["}${f(r.lo)}, ${f(r.hi)}${r.hiOpen ? ")" : "]"}${u}`;
+}
+
+export function inRange(v: number, r: Range): boolean {
+  const okLo = r.loOpen ? v > r.lo + TOL : v >= r.lo - TOL;
+  const okHi = r.hiOpen ? v < r.hi - TOL : v <= r.hi + TOL;
+  return okLo && okHi;
+}
+
+/** Static ranges of SPEC §2.4–§2.11 by dotted field. */
+export const RANGES: Record<string, Range> = {
+  "frame.length_mm": { lo: 600, hi: 1200, unit: "mm" },
+  "frame.width_mm": { lo: 400, hi: 800, unit: "mm" },
+  "legs.L1_mm": { lo: 320, hi: 420, unit: "mm" },
+  "legs.L2_mm": { lo: 360, hi: 480, unit: "mm" },
+  slope_deg: { lo: 0, hi: 30, unit: "deg" },
+  "gravity.g_mps2": { lo: 0.1, hi: 20, unit: "mps2" },
+  "gait.T_su_s": { lo: 1, hi: 60, unit: "s" },
+  "gait.T_sw_s": { lo: 1, hi: 60, unit: "s" },
+  "gait.a1": { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" },
+  "gait.a2": { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" },
+  "gait.k_S": { lo: 0, hi: 1, loOpen: true, unit: "none" },
+  "gait.mu": { lo: 0, hi: 2, unit: "none" },
+  dt_s: { lo: 0.001, hi: 0.1, unit: "s" },
+  s_ref: { lo: 0, hi: 2, loOpen: true, unit: "none" },
+};
+
+const OUTER = { lo: 5, hi: 80, unit: "mm" } as Range;
+const INNER = { lo: 1, hi: 79, unit: "mm" } as Range;
+const INNER_OF: Record<string, string> = { a2_mm: "a1_mm", b2_mm: "b1_mm", D2_mm: "D1_mm" };
+
+/** The range of any field, derived ones (H, h_max, section parameters) included. */
+export function rangeOf(field: string, doc: InputDocument): Range | null {
+  if (RANGES[field]) return RANGES[field];
+  const L = doc.legs.L1_mm + doc.legs.L2_mm;
+  if (field === "gait.H_mm") return { lo: 0.25 * L, hi: 0.9 * L, unit: "mm" };
+  if (field === "gait.h_max_mm") return { lo: 0, hi: doc.legs.L2_mm / 2, loOpen: true, unit: "mm" };
+  if (field.startsWith("legs.section.")) {
+    const p = field.slice("legs.section.".length);
+    return p in INNER_OF ? INNER : OUTER;
+  }
+  return null;
+}
+
+function rangeError(field: string, value: unknown, r: Range): FieldError | null {
+  if (typeof value !== "number" || !Number.isFinite(value)) {
+    return {
+      field,
+      code: "E_TYPE",
+      message: `${field}：请输入一个数字，允许范围 ${rangeText(r)}`,
+      message_en: `${field}: enter a number, allowed range ${rangeText(r)}`,
+    };
+  }
+  if (inRange(value, r)) return null;
+  return {
+    field,
+    code: "E_RANGE",
+    message: `${field} = ${value} 超出允许范围 ${rangeText(r)}`,
+    message_en: `${field} = ${value} is outside the allowed range ${rangeText(r)}`,
+  };
+}
+
+function get(doc: InputDocument, field: string): unknown {
+  let cur: unknown = doc;
+  for (const part of field.split(".")) {
+    if (cur === null || typeof cur !== "object") return undefined;
+    cur = (cur as Record<string, unknown>)[part];
+  }
+  return cur;
+}
+
+/** All errors of the document, in the field order of SPEC §2.1. */
+export function validateDocument(doc: InputDocument): FieldError[] {
+  const errors: FieldError[] = [];
+  const push = (e: FieldError | null) => {
+    if (e) errors.push(e);
+  };
+  for (const f of ["frame.length_mm", "frame.width_mm"]) push(rangeError(f, get(doc, f), RANGES[f]));
+
+  // SPEC §2.5 section parameters, then inner < outer
+  const sec = doc.legs.section;
+  const params = SECTION_PARAMS[sec.type];
+  if (!params) {
+    push({
+      field: "legs.section.type",
+      code: "E_SECTION_TYPE",
+      message: `未知的截面类型 ${String(sec.type)}`,
+      message_en: `unknown section type ${String(sec.type)}`,
+    });
+  } else {
+    let allOk = true;
+    for (const [p] of params) {
+      const field = `legs.section.${p}`;
+      const e = rangeError(field, sec[p], rangeOf(field, doc)!);
+      if (e) allOk = false;
+      push(e);
+    }
+    if (allOk) {
+      for (const [p] of params) {
+        const outer = INNER_OF[p];
+        if (outer && (sec[p] as number) >= (sec[outer] as number)) {
+          push({
+            field: `legs.section.${p}`,
+            code: "E_SECTION_INNER",
+            message: `内尺寸 ${p} = ${sec[p]} mm 必须小于外尺寸 ${outer} = ${sec[outer]} mm`,
+            message_en: `inner ${p} = ${sec[p]} mm must be smaller than outer ${outer} = ${sec[outer]} mm`,
+          });
+        }
+      }
+    }
+  }
+  const legOk = [rangeError("legs.L1_mm", doc.legs.L1_mm, RANGES["legs.L1_mm"]),
+    rangeError("legs.L2_mm", doc.legs.L2_mm, RANGES["legs.L2_mm"])];
+  legOk.forEach(push);
+  push(rangeError("slope_deg", doc.slope_deg, RANGES.slope_deg));
+
+  // SPEC §2.8 layout
+  const seen = new Map<InstrumentKey, string>();
+  for (const cell of Object.keys(doc.layout).sort()) {
+    const key = doc.layout[cell];
+    if (!/^[1-9]$/.test(cell)) {
+      push({ field: `layout.${cell}`, code: "E_LAYOUT_CELL", message: `格子编号 ${cell} 无效（1–9）`, message_en: `invalid cell ${cell} (1–9)` });
+      continue;
+    }
+    if (!(key in INSTRUMENTS)) {
+      push({ field: `layout.${cell}`, code: "E_INSTRUMENT", message: `未知仪器 ${key}`, message_en: `unknown instrument ${key}` });
+      continue;
+    }
+    if (seen.has(key)) {
+      push({
+        field: `layout.${cell}`,
+        code: "E_LAYOUT_DUPLICATE",
+        message: `${INSTRUMENTS[key].zh} 已放在格子 ${seen.get(key)}，每台仪器只能放一次`,
+        message_en: `the ${INSTRUMENTS[key].en} is already in cell ${seen.get(key)}; each instrument is placed once`,
+      });
+    } else seen.set(key, cell);
+  }
+  if (seen.size < 3) {
+    push({
+      field: "layout",
+      code: "E_LAYOUT_COUNT",
+      message: `至少放置 3 台不同的仪器（现在 ${seen.size} 台）`,
+      message_en: `place at least 3 different instruments (now ${seen.size})`,
+    });
+  }
+
+  if (doc.gravity.environment === "custom") {
+    const e = rangeError("gravity.g_mps2", doc.gravity.g_mps2, RANGES["gravity.g_mps2"]);
+    if (e) push({ ...e, code: "E_GRAVITY" });
+  }
+
+  // SPEC §2.11 gait
+  const g = doc.gait;
+  const tsu = rangeError("gait.T_su_s", g.T_su_s, RANGES["gait.T_su_s"]);
+  const tsw = rangeError("gait.T_sw_s", g.T_sw_s, RANGES["gait.T_sw_s"]);
+  push(tsu);
+  push(tsw);
+  const legsValid = !legOk[0] && !legOk[1];
+  if (g.H_mm !== null && legsValid) push(rangeError("gait.H_mm", g.H_mm, rangeOf("gait.H_mm", doc)!));
+  if (g.h_max_mm !== null && legsValid) push(rangeError("gait.h_max_mm", g.h_max_mm, rangeOf("gait.h_max_mm", doc)!));
+  const a1 = rangeError("gait.a1", g.a1, RANGES["gait.a1"]);
+  const a2 = rangeError("gait.a2", g.a2, RANGES["gait.a2"]);
+  push(a1);
+  push(a2);
+  if (!a1 && !a2 && doc.swing_trajectory === "rectangle" && g.a1 + g.a2 >= 1 - TOL) {
+    push({
+      field: "gait.a2",
+      code: "E_TIMING",
+      message: `矩形轨迹要求 a1 + a2 < 1（现在 ${g.a1 + g.a2}）`,
+      message_en: `a rectangle needs a1 + a2 < 1 (now ${g.a1 + g.a2})`,
+    });
+  }
+  push(rangeError("gait.k_S", g.k_S, RANGES["gait.k_S"]));
+  push(rangeError("gait.mu", g.mu, RANGES["gait.mu"]));
+  const dt = rangeError("dt_s", doc.dt_s, RANGES.dt_s);
+  push(dt);
+  if (!dt && !tsu && !tsw) {
+    const divides = (T: number) => Math.abs(T / doc.dt_s - Math.round(T / doc.dt_s)) <= TOL;
+    if (!divides(g.T_su_s) || !divides(g.T_sw_s)) {
+      push({
+        field: "dt_s",
+        code: "E_TIMING",
+        message: `Δt = ${doc.dt_s} s 必须整除 T_su 和 T_sw`,
+        message_en: `Δt = ${doc.dt_s} s must divide T_su and T_sw`,
+      });
+    }
+  }
+  push(rangeError("s_ref", doc.s_ref, RANGES.s_ref));
+  if (!Number.isInteger(doc.timeseries_stride) || doc.timeseries_stride < 1) {
+    push({
+      field: "timeseries_stride",
+      code: "E_RANGE",
+      message: "timeseries_stride 必须是 ≥ 1 的整数",
+      message_en: "timeseries_stride must be an integer ≥ 1",
+    });
+  }
+  return errors;
+}
+
+/** Errors grouped by field (first one per field shown next to it). */
+export function errorsByField(errors: readonly FieldError[]): Record<string, FieldError[]> {
+  const out: Record<string, FieldError[]> = {};
+  for (const e of errors) (out[e.field] ??= []).push(e);
+  return out;
+}
+
+/** Which fields each input step owns (an error there blocks that step). */
+export const STEP_FIELDS: Record<string, (f: string) => boolean> = {
+  environment: (f) => f === "slope_deg" || f.startsWith("gravity"),
+  frame: (f) => f.startsWith("frame."),
+  instruments: (f) => f === "layout" || f.startsWith("layout."),
+  legs: (f) => f.startsWith("legs."),
+  gait: (f) => f.startsWith("gait.") || f === "dt_s" || f === "s_ref" || f === "swing_trajectory",
+};
