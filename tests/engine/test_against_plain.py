@@ -218,7 +218,8 @@ EVALUATED = ["com_acc_mm_s2", "zmp_mm", "margin_mm", "contact_force_B_N", "conta
 
 
 def _simulate():
-    quadlab = pytest.importorskip("quadlab", reason="quadlab.simulate has not landed yet")
+    import quadlab  # the engine under test; a missing engine is a failure, not a skip
+
     return quadlab.simulate
 
 
