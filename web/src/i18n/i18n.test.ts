@@ -1,0 +1,30 @@
+import { describe, expect, it } from "vitest";
+import en from "./en";
+import zh from "./zh-CN";
+
+function flatten(o: Record<string, unknown>, prefix = ""): Record<string, string> {
+  const out: Record<string, string> = {};
+  for (const [k, v] of Object.entries(o)) {
+    if (typeof v === "string") out[prefix + k] = v;
+    else Object.assign(out, flatten(v as Record<string, unknown>, `${prefix}${k}.`));
+  }
+  return out;
+}
+
+describe("i18n", () => {
+  const z = flatten(zh);
+  const e = flatten(en);
+  it("has every string in both languages", () => {
+    expect(Object.keys(z).sort()).toEqual(Object.keys(e).sort());
+    for (const [k, v] of Object.entries({ ...z, ...e })) expect(v.trim(), k).not.toBe("");
+  });
+  it("uses the same placeholders in both languages", () => {
+    const ph = (s: string) => (s.match(/\{\w+\}/g) ?? []).sort();
+    for (const k of Object.keys(z)) expect(ph(e[k]), k).toEqual(ph(z[k]));
+  });
+  it("writes the Chinese strings in Chinese", () => {
+    const cjk = /[\u4e00-\u9fff]/;
+    const chinese = Object.values(z).filter((s) => cjk.test(s)).length;
+    expect(chinese / Object.keys(z).length).toBeGreaterThan(0.9);
+  });
+});
