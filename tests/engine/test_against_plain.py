@@ -231,11 +231,28 @@ def simulated(name: str, variant: str) -> dict:
     return _simulate()(copy.deepcopy(doc))
 
 
-def assert_series_close(got, want, key: str) -> None:
+def roundoff_atol(key: str, ref: dict, dt: float, g: float) -> float:
+    """Absolute tolerance of a key: 1e-9, plus the round-off floor of the central difference.
+
+    Two independent implementations evaluate p_c [mm] with a few ulps of different round-off;
+    the normative second difference (SPEC §4.14) divides that by dt², so the CoM acceleration
+    can only agree to ~ulp(|p_c|)·4/dt² (1e-8 mm/s² at dt = 0.01 s), and the ZMP and margin to
+    that times z_c/g. The floor below is 128 ulps — still below 1e-6 mm for the ZMP.
+    """
+    p_max = float(np.max(np.abs(np.asarray(ref["series"]["com_mm"], dtype=float)))) if ref["series"]["com_mm"] else 1.0
+    acc = 128 * np.finfo(float).eps * p_max / dt ** 2
+    if key == "com_acc_mm_s2":
+        return 1e-9 + acc
+    if key in ("zmp_mm", "margin_mm"):
+        return 1e-9 + acc * p_max / (g * 1e3)
+    return 1e-9
+
+
+def assert_series_close(got, want, key: str, atol: float = 1e-9) -> None:
     a = np.asarray(got, dtype=float)
     b = np.asarray(want, dtype=float)
     assert a.shape == b.shape, f"{key}: shape {a.shape} != {b.shape}"
-    err = np.abs(a - b) - (REL * np.abs(b) + 1e-9)
+    err = np.abs(a - b) - (REL * np.abs(b) + atol)
     if np.any(err > 0):
         idx = np.unravel_index(int(np.argmax(err)), err.shape)
         pytest.fail(f"{key}: at {idx} got {a[idx]!r}, plain {b[idx]!r}")
@@ -259,8 +276,10 @@ def test_simulate_time_series_equals_plain(name, variant):
         for key in EVALUATED:
             assert key not in ts or len(ts[key]) == 0, key
     else:
+        dt = float(doc["input"]["dt_s"])
+        g = float(doc["summary"]["gravity_mps2"])
         for key in EVALUATED:
-            assert_series_close(ts[key], rs[key], key)
+            assert_series_close(ts[key], rs[key], key, roundoff_atol(key, ref, dt, g))
 
 
 @pytest.mark.parametrize("name,variant", CASES)
@@ -286,5 +305,6 @@ def test_simulate_coarse_dt_and_stride_equal_plain():
     ts = out["timeseries"]
     np.testing.assert_array_equal(np.asarray(ts["sample_index"]), np.asarray(keep))
     for key in KINEMATIC + EVALUATED:
-        assert_series_close(ts[key], [ref["series"][key][j] for j in keep], key)
+        assert_series_close(ts[key], [ref["series"][key][j] for j in keep], key,
+                            roundoff_atol(key, ref, 0.1, 1.62))
     assert math.isclose(out["summary"]["s_bar"], ref["summary"]["s_bar"], rel_tol=REL)
