@@ -1,0 +1,168 @@
+/**
+ * The 3D view: a {@link RobotRig} in a three.js scene with a WebGL renderer, a CSS2D label
+ * renderer, lights, a perspective camera and OrbitControls. No Vue: the walk panel owns the
+ * animation loop and calls {@link RobotScene.setPose} and {@link RobotScene.render}.
+ */
+import {
+  AmbientLight,
+  Color,
+  DirectionalLight,
+  HemisphereLight,
+  PerspectiveCamera,
+  Scene,
+  Vector3,
+  WebGLRenderer,
+} from 'three'
+import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js'
+import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js'
+
+import { dirToView } from './frame'
+import { type Annotations, domLabel, RobotRig, type RigOptions } from './rig'
+import type { DesignInput, ResultDocument } from './types'
+
+export interface RobotSceneOptions {
+  /** The canvas the WebGL renderer draws into. */
+  canvas: HTMLCanvasElement
+  /** An element laid over the canvas (same box) that receives the CSS2D labels. */
+  labelHost: HTMLElement
+  /** The design; defaults to `result.input`. */
+  design?: DesignInput
+  /** Displayed instrument names by key. */
+  instrumentNames?: Record<string, string>
+  /** Initial visibility of annotations. */
+  annotations?: Partial<Annotations>
+  /** Keep the camera target on the body centre as it moves (default true). */
+  follow?: boolean
+  /** Device pixel ratio cap (default 2). */
+  maxPixelRatio?: number
+  /** Background colour (default light grey-blue). */
+  background?: string
+}
+
+/** A renderable 3D view of one result document. */
+export class RobotScene {
+  readonly scene = new Scene()
+  readonly camera: PerspectiveCamera
+  readonly renderer: WebGLRenderer
+  readonly labelRenderer: CSS2DRenderer
+  readonly controls: OrbitControls
+  readonly rig: RobotRig
+  follow: boolean
+
+  private readonly labelHost: HTMLElement
+  private readonly lastTarget = new Vector3()
+  private readonly tmp = new Vector3()
+  private disposed = false
+
+  constructor(doc: ResultDocument, options: RobotSceneOptions) {
+    const { canvas, labelHost } = options
+    this.labelHost = labelHost
+    this.follow = options.follow ?? true
+    this.renderer = new WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' })
+    this.renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, options.maxPixelRatio ?? 2))
+    this.scene.background = new Color(options.background ?? '#eef2f6')
+
+    this.labelRenderer = new CSS2DRenderer()
+    const el = this.labelRenderer.domElement
+    el.style.position = 'absolute'
+    el.style.inset = '0'
+    el.style.pointerEvents = 'none'
+    labelHost.appendChild(el)
+
+    const rigOptions: RigOptions = {
+      design: options.design,
+      label: domLabel,
+      instrumentNames: options.instrumentNames,
+      annotations: options.annotations,
+    }
+    this.rig = new RobotRig(doc, rigOptions)
+    this.scene.add(this.rig.root)
+
+    this.scene.add(new HemisphereLight('#ffffff', '#8a7f70', 1.6))
+    this.scene.add(new AmbientLight('#ffffff', 0.35))
+    const sun = new DirectionalLight('#ffffff', 2.2)
+    sun.position.copy(dirToView([0.6, 0.9, 1.6]))
+    this.scene.add(sun)
+
+    this.camera = new PerspectiveCamera(40, 16 / 9, 0.02, 60)
+    this.controls = new OrbitControls(this.camera, canvas)
+    this.controls.enableDamping = true
+    this.controls.dampingFactor = 0.12
+    this.resetCamera()
+    const w = canvas.clientWidth || canvas.width || 800
+    const h = canvas.clientHeight || canvas.height || 450
+    this.resize(w, h)
+  }
+
+  /**
+   * Camera from the robot's front-left, above, looking at the body centre of the current pose;
+   * far enough to see the whole walk.
+   */
+  resetCamera(): void {
+    const { min, max } = this.rig.bounds()
+    const span = Math.max(max.x - min.x, max.z - min.z, 1.2)
+    const target = this.rig.bodyCenter(Math.max(this.rig.index, 0))
+    this.controls.target.copy(target)
+    this.lastTarget.copy(target)
+    // Offset in ΣB: forward-left-up; scaled with the extent of the walk.
+    this.camera.position.copy(target).add(dirToView([0.55, 1.25, 0.6], span * 1.05))
+    this.camera.lookAt(target)
+    this.controls.update()
+  }
+
+  /** Show the pose of series sample `index`; moves the camera with the body when following. */
+  setPose(index: number): void {
+    this.rig.setPose(index)
+    if (this.follow) {
+      this.rig.bodyCenter(this.rig.index, this.tmp)
+      const dx = this.tmp.x - this.lastTarget.x
+      const dy = this.tmp.y - this.lastTarget.y
+      const dz = this.tmp.z - this.lastTarget.z
+      this.camera.position.x += dx
+      this.camera.position.y += dy
+      this.camera.position.z += dz
+      this.controls.target.copy(this.tmp)
+      this.lastTarget.copy(this.tmp)
+    }
+  }
+
+  setAnnotations(a: Partial<Annotations>): void {
+    this.rig.setAnnotations(a)
+  }
+
+  /** Resize the drawing buffers to a CSS box of w × h pixels. */
+  resize(w: number, h: number): void {
+    if (w <= 0 || h <= 0) return
+    this.renderer.setSize(w, h, false)
+    this.labelRenderer.setSize(w, h)
+    this.camera.aspect = w / h
+    this.camera.updateProjectionMatrix()
+  }
+
+  /** Draw one frame (WebGL and labels). */
+  render(): void {
+    if (this.disposed) return
+    this.controls.update()
+    this.renderer.render(this.scene, this.camera)
+    this.labelRenderer.render(this.scene, this.camera)
+  }
+
+  /** Free every GPU resource, the controls' listeners and the label elements. Idempotent. */
+  dispose(): void {
+    if (this.disposed) return
+    this.disposed = true
+    this.controls.dispose()
+    this.rig.dispose()
+    this.scene.traverse((obj) => {
+      const light = obj as unknown as { dispose?: () => void; isLight?: boolean }
+      if (light.isLight && light.dispose) light.dispose()
+    })
+    this.scene.clear()
+    this.renderer.renderLists.dispose()
+    this.renderer.dispose()
+    // Release the WebGL context now rather than at garbage collection (browsers cap live contexts).
+    this.renderer.forceContextLoss()
+    this.labelRenderer.domElement.remove()
+    this.labelHost.replaceChildren()
+  }
+}
