@@ -1,0 +1,78 @@
+"""Rotations and the fixed geometry of the frames ΣB, ΣF, ΣH_i, ΣL (SPEC §3.2, §3.3, §3.6)."""
+from __future__ import annotations
+
+import numpy as np
+
+from quadlab.engine.catalog import GRID_ORIENTATION
+
+
+def rot_y(gamma: np.ndarray | float) -> np.ndarray:
+    """Rot(Y, γ) of SPEC §3.2.
+
+    Parameters
+    ----------
+    gamma : float or ndarray, shape (...)
+        Angle [rad], right-handed about +Y.
+
+    Returns
+    -------
+    ndarray, shape (..., 3, 3)
+    """
+    gamma = np.asarray(gamma, dtype=float)
+    c, s = np.cos(gamma), np.sin(gamma)
+    R = np.zeros(gamma.shape + (3, 3))
+    R[..., 0, 0] = c
+    R[..., 0, 2] = s
+    R[..., 1, 1] = 1.0
+    R[..., 2, 0] = -s
+    R[..., 2, 2] = c
+    return R
+
+
+def body_rotation(phi: np.ndarray | float) -> np.ndarray:
+    """^B_F R = Rot(Y, −φ) for the nose-up pitch φ [rad] (SPEC §3.2), shape (..., 3, 3)."""
+    return rot_y(-np.asarray(phi, dtype=float))
+
+
+def slope_axes(theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Unit vectors of the slope z = x tanθ rising in +X_B (SPEC §3.2).
+
+    Returns
+    -------
+    t_hat, y_hat, n_hat : ndarray, shape (3,)
+        Up-slope, lateral and normal directions in ΣB.
+    """
+    c, s = np.cos(theta), np.sin(theta)
+    return np.array([c, 0.0, s]), np.array([0.0, 1.0, 0.0]), np.array([-s, 0.0, c])
+
+
+def hip_offsets(l: float, w: float) -> np.ndarray:
+    """^F OQ_i for legs 1 FL, 2 BL, 3 FR, 4 BR (SPEC §3.3).
+
+    Returns
+    -------
+    ndarray, shape (4, 3)
+        Hip positions in ΣF [m]; leg i at index i-1.
+    """
+    return np.array([
+        [l / 2, w / 2, 0.0],
+        [-l / 2, w / 2, 0.0],
+        [l / 2, -w / 2, 0.0],
+        [-l / 2, -w / 2, 0.0],
+    ])
+
+
+def cell_centres(l: float, w: float) -> np.ndarray:
+    """^F p_j of the instrument grid cells j = 1..9 (SPEC §3.6).
+
+    Row 1 is at the front and column 1 on the left (``catalog.GRID_ORIENTATION``).
+
+    Returns
+    -------
+    ndarray, shape (9, 3)
+        Cell centres in ΣF [m]; cell j at index j-1.
+    """
+    j = np.arange(1, 10)
+    r, c = (j - 1) // 3, (j - 1) % 3
+    sx, sy = GRID_ORIENTATION
+    return np.stack([sx * (1 - r) * l / 3, sy * (1 - c) * w / 3, np.zeros(9)], axis=-1)

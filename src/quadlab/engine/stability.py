@@ -1,0 +1,118 @@
+"""ZMP, support polygons, inside test, signed margins, phase means, incircle radii, s̄
+(SPEC §3.5, §4.15–§4.21)."""
+from __future__ import annotations
+
+import numpy as np
+
+from quadlab.engine.catalog import QUAD_ORDER
+
+
+def _polygon_edges() -> tuple[np.ndarray, np.ndarray]:
+    """Edge start and end legs (indices 0..3) for swing_leg = 0..4, four edges each.
+
+    The polygon is the cyclic order 1 → 2 → 4 → 3 (counter-clockwise while the feet are uncrossed,
+    SPEC §3.5) with the swing leg removed; a triangle repeats its first edge.
+    """
+    starts, ends = [], []
+    for swing in range(5):
+        order = [i for i in QUAD_ORDER if i != swing - 1]
+        e = [(order[m], order[(m + 1) % len(order)]) for m in range(len(order))]
+        e += e[: 4 - len(e)]
+        starts.append([a for a, _ in e])
+        ends.append([b for _, b in e])
+    return np.array(starts), np.array(ends)
+
+
+EDGE_START, EDGE_END = _polygon_edges()
+
+
+def zmp(p_c: np.ndarray, p_c_dd: np.ndarray, g: float) -> tuple[np.ndarray, np.ndarray]:
+    """Point-mass ZMP on the plane z_z = 0 (SPEC §4.15; Erratum: scalar g).
+
+    Parameters
+    ----------
+    p_c, p_c_dd : ndarray, shape (n, 3)
+        CoM [m] and its acceleration [m/s²].
+    g : float
+        Gravity magnitude [m/s²].
+
+    Returns
+    -------
+    p_z : ndarray, shape (n, 3)
+        (x_z, y_z, 0) [m]; NaN where there is no ZMP.
+    lift_off : ndarray, shape (n,) bool
+        z̈_c + g ≤ 0: the feet would leave the ground.
+    """
+    den = p_c_dd[:, 2] + g
+    lift_off = den <= 0.0
+    ratio = np.where(lift_off, np.nan, p_c[:, 2] / np.where(lift_off, 1.0, den))
+    p_z = np.zeros_like(p_c)
+    p_z[:, 0] = p_c[:, 0] - ratio * p_c_dd[:, 0]
+    p_z[:, 1] = p_c[:, 1] - ratio * p_c_dd[:, 1]
+    p_z[lift_off] = np.nan
+    return p_z, lift_off
+
+
+def support_margin(feet_xy: np.ndarray, swing_leg: np.ndarray, point_xy: np.ndarray) -> np.ndarray:
+    """Signed stability margin σ = min over the polygon edges of d_AB (SPEC §4.17).
+
+    Parameters
+    ----------
+    feet_xy : ndarray, shape (n, 4, 2)
+        Foot positions in the plane of the polygon [m]; leg i at index i-1.
+    swing_leg : ndarray, shape (n,) int
+        0 for the quadrilateral 1-2-4-3, else the leg removed from it.
+    point_xy : ndarray, shape (n, 2)
+        The point tested (ZMP) [m].
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        σ [m]: positive inside, the most negative signed edge distance outside.
+    """
+    n = np.arange(feet_xy.shape[0])[:, None]
+    A = feet_xy[n, EDGE_START[swing_leg]]
+    B = feet_xy[n, EDGE_END[swing_leg]]
+    E = B - A
+    d = (E[..., 0] * (point_xy[:, None, 1] - A[..., 1])
+         - (point_xy[:, None, 0] - A[..., 0]) * E[..., 1]) / np.hypot(E[..., 0], E[..., 1])
+    return d.min(axis=1)
+
+
+def inside_by_cross_products(feet_xy: np.ndarray, swing_leg: np.ndarray, point_xy: np.ndarray) -> np.ndarray:
+    """The guide's inside test: all c_m = v_m × v_{m+1} of one sign (SPEC §4.16, Erratum BL triangle).
+
+    Shapes as :func:`support_margin`; returns ndarray, shape (n,) bool.
+    """
+    n = np.arange(feet_xy.shape[0])[:, None]
+    v_a = feet_xy[n, EDGE_START[swing_leg]] - point_xy[:, None, :]
+    v_b = feet_xy[n, EDGE_END[swing_leg]] - point_xy[:, None, :]
+    c = v_a[..., 0] * v_b[..., 1] - v_a[..., 1] * v_b[..., 0]
+    return (c > 0).all(axis=1) | (c < 0).all(axis=1)
+
+
+def incircle_radius(triangle_xy: np.ndarray) -> np.ndarray:
+    """r = √(p(p−a)(p−b)(p−c)) / p (Heron over the semi-perimeter, SPEC §4.19).
+
+    Parameters
+    ----------
+    triangle_xy : ndarray, shape (..., 3, 2) [m]
+
+    Returns
+    -------
+    ndarray, shape (...) [m]
+    """
+    side = np.linalg.norm(triangle_xy - np.roll(triangle_xy, -1, axis=-2), axis=-1)
+    p = side.sum(axis=-1) / 2.0
+    return np.sqrt(p * np.prod(p[..., None] - side, axis=-1)) / p
+
+
+def s_bar(mean_support: np.ndarray, mean_swing: np.ndarray, r: np.ndarray) -> float:
+    """s̄ = ⅛ Σ_k (σ̄_su,k + σ̄_sw,k) / r_k (SPEC §4.20); arrays of shape (4,)."""
+    return float(np.sum((mean_support + mean_swing) / r) / 8.0)
+
+
+def first_exit(sigma: np.ndarray, lift_off: np.ndarray) -> int | None:
+    """Index of the first sample with lift-off or σ ≤ 0 (SPEC §4.21), or None."""
+    bad = lift_off | ~(sigma > 0.0)  # NaN σ at lift-off counts as bad too
+    return int(np.argmax(bad)) if bad.any() else None
