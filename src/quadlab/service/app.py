@@ -1,0 +1,96 @@
+"""The FastAPI application: JSON API under /api, the built front end at / (SPA fallback)."""
+from __future__ import annotations
+
+import os
+from pathlib import Path
+
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
+from starlette.exceptions import HTTPException as StarletteHTTPException
+
+import quadlab
+from quadlab.service import db
+from quadlab.service.api import router
+from quadlab.service.errors import ApiError
+
+DEFAULT_STATIC_DIR = Path(__file__).resolve().parents[3] / "web" / "dist"
+
+_NOT_BUILT = """<!doctype html><meta charset="utf-8"><title>quadlab</title>
+<p>前端尚未构建：请运行 <code>make serve</code>（或 <code>cd web && npm run build</code>）。</p>
+<p>The front end is not built: run <code>make serve</code> (or <code>cd web && npm run build</code>).
+The API is at <a href="/api/docs">/api/docs</a>.</p>"""
+
+
+def resolve_database_url(database_url: str | None = None) -> str:
+    return database_url or os.environ.get("DATABASE_URL") or db.DEFAULT_DATABASE_URL
+
+
+def _validation_error(_request: Request, exc: RequestValidationError) -> JSONResponse:
+    errors = []
+    for e in exc.errors():
+        loc = [str(p) for p in e.get("loc", ()) if p not in ("body", "path", "query", "header")]
+        field = ".".join(loc)
+        value = e.get("input")
+        shown = repr(value) if not isinstance(value, dict) else "{…}"
+        errors.append({"code": "E_RANGE" if e.get("type", "").endswith(("_than", "_equal", "too_short", "too_long"))
+                       else "E_TYPE", "field": field,
+                       "message": f"字段 {field or '(请求体)'} = {shown}：{e.get('msg')}（请按 API 文档给出允许的值）。",
+                       "message_en": f"field {field or '(body)'} = {shown}: {e.get('msg')} (see the API documentation "
+                                     f"for the allowed values)."})
+    return JSONResponse({"errors": errors}, status_code=422)
+
+
+def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
+    return JSONResponse(exc.body(), status_code=exc.status)
+
+
+def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
+    return JSONResponse({"errors": [{"code": "E_HTTP", "field": "", "message": f"HTTP {exc.status_code}：{exc.detail}",
+                                     "message_en": f"HTTP {exc.status_code}: {exc.detail}"}]},
+                        status_code=exc.status_code, headers=getattr(exc, "headers", None))
+
+
+def create_app(database_url: str | None = None, static_dir: Path | None = None, migrate: bool = True) -> FastAPI:
+    """The application on ``database_url`` (default ``DATABASE_URL`` or ``sqlite:///data/quadlab.db``).
+
+    Parameters
+    ----------
+    database_url : str, optional
+        SQLAlchemy URL; SQLite by default, PostgreSQL as ``postgresql+psycopg://…``.
+    static_dir : Path, optional
+        The built front end (default: ``web/dist`` of the repository).
+    migrate : bool
+        Run ``alembic upgrade head`` first.
+    """
+    url = resolve_database_url(database_url)
+    if migrate:
+        db.upgrade(url)
+    engine = db.make_engine(url)
+    app = FastAPI(title="quadlab", version=quadlab.__version__,
+                  description="Low-gravity quadruped robot virtual laboratory — JSON API (see docs/api.md).",
+                  openapi_url="/api/openapi.json", docs_url="/api/docs", redoc_url=None)
+    app.state.engine = engine
+    app.state.sessionmaker = db.make_sessionmaker(engine)
+    app.add_exception_handler(ApiError, _api_error)
+    app.add_exception_handler(RequestValidationError, _validation_error)
+    app.add_exception_handler(StarletteHTTPException, _http_error)
+    app.include_router(router)
+
+    root = (static_dir or DEFAULT_STATIC_DIR).resolve()
+
+    @app.get("/{path:path}", include_in_schema=False)
+    def front_end(path: str):
+        if path == "api" or path.startswith("api/"):
+            return JSONResponse({"errors": [{"code": "E_NOT_FOUND", "field": "", "message": f"接口 /{path} 不存在。",
+                                             "message_en": f"no API endpoint /{path}."}]}, status_code=404)
+        index = root / "index.html"
+        if path:
+            candidate = (root / path).resolve()
+            if candidate.is_relative_to(root) and candidate.is_file():
+                return FileResponse(candidate)
+        if index.is_file():
+            return FileResponse(index, headers={"Cache-Control": "no-cache"})
+        return HTMLResponse(_NOT_BUILT)
+
+    return app

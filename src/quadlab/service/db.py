@@ -1,0 +1,58 @@
+"""Database engine, sessions and the programmatic Alembic upgrade."""
+from __future__ import annotations
+
+from pathlib import Path
+
+from sqlalchemy import Engine, create_engine, event
+from sqlalchemy.engine import make_url
+from sqlalchemy.orm import Session, sessionmaker
+
+MIGRATIONS_DIR = Path(__file__).resolve().parent / "migrations"
+DEFAULT_DATABASE_URL = "sqlite:///data/quadlab.db"
+
+
+def _make_sqlite_dir(database_url: str) -> None:
+    """Create the directory of a SQLite file database (``data/`` by default)."""
+    path = make_url(database_url).database
+    if path and path != ":memory:" and not path.startswith("file:"):
+        Path(path).parent.mkdir(parents=True, exist_ok=True)
+
+
+def make_engine(database_url: str) -> Engine:
+    """An engine for ``database_url``; SQLite gets foreign keys, a busy timeout and full fsync."""
+    if database_url.startswith("sqlite"):
+        _make_sqlite_dir(database_url)
+        engine = create_engine(database_url, connect_args={"check_same_thread": False, "timeout": 30})
+
+        @event.listens_for(engine, "connect")
+        def _sqlite_pragmas(dbapi_connection, _record):  # pragma: no cover - trivial
+            cur = dbapi_connection.cursor()
+            cur.execute("PRAGMA foreign_keys=ON")
+            cur.execute("PRAGMA synchronous=FULL")
+            cur.close()
+
+        return engine
+    return create_engine(database_url, pool_pre_ping=True)
+
+
+def make_sessionmaker(engine: Engine) -> sessionmaker[Session]:
+    return sessionmaker(bind=engine, expire_on_commit=False)
+
+
+def alembic_config(database_url: str):
+    """An Alembic Config pointing at the package's migrations, for ``database_url``."""
+    from alembic.config import Config
+
+    cfg = Config()
+    cfg.set_main_option("script_location", str(MIGRATIONS_DIR))
+    cfg.set_main_option("sqlalchemy.url", database_url.replace("%", "%%"))
+    return cfg
+
+
+def upgrade(database_url: str, revision: str = "head") -> None:
+    """Run ``alembic upgrade head`` on ``database_url`` (creating the SQLite directory)."""
+    from alembic import command
+
+    if database_url.startswith("sqlite"):
+        _make_sqlite_dir(database_url)
+    command.upgrade(alembic_config(database_url), revision)
