@@ -34,6 +34,30 @@ def body_rotation(phi: np.ndarray | float) -> np.ndarray:
     return rot_y(-np.asarray(phi, dtype=float))
 
 
+def rotate_pitch(v: np.ndarray, phi: np.ndarray | float, inverse: bool = False) -> np.ndarray:
+    """^B_F R v (or R^T v) for R = Rot(Y, −φ), component-wise (no 3×3 products on the hot path).
+
+    Parameters
+    ----------
+    v : ndarray, shape (..., 3)
+        Vectors in ΣF (or ΣB when ``inverse``).
+    phi : float or ndarray broadcastable to v[..., 0]
+        Pitch [rad].
+
+    Returns
+    -------
+    ndarray, shape (..., 3)
+    """
+    c, s = np.cos(phi), np.sin(phi)
+    if inverse:
+        s = -s
+    out = np.empty(np.broadcast_shapes(np.shape(v), np.shape(c) + (1,)))
+    out[..., 0] = c * v[..., 0] - s * v[..., 2]
+    out[..., 1] = v[..., 1]
+    out[..., 2] = s * v[..., 0] + c * v[..., 2]
+    return out
+
+
 def slope_axes(theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Unit vectors of the slope z = x tanθ rising in +X_B (SPEC §3.2).
 

@@ -6,7 +6,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from quadlab.engine.frames import body_rotation
+from quadlab.engine.frames import rotate_pitch
 
 REACH_TOL = 1e-12  # m, SPEC §4.11 too_far tolerance
 NEAR_MIN = 0.01  # m, SPEC §4.11: too_near below max(|L1 − L2|, 10 mm)
@@ -32,8 +32,7 @@ def hip_foot_vectors(O: np.ndarray, phi: np.ndarray, feet: np.ndarray, OQ_F: np.
     ndarray, shape (n, 4, 3)
         (x_i, y_i, z_i) in ΣF [m]; y_i = 0 by construction.
     """
-    R = body_rotation(phi)
-    return np.einsum("nba,nib->nia", R, feet - O[:, None, :]) - OQ_F
+    return rotate_pitch(feet - O[:, None, :], phi[:, None], inverse=True) - OQ_F
 
 
 @dataclass(frozen=True)
@@ -118,11 +117,11 @@ def forward_kinematics(O: np.ndarray, phi: np.ndarray, alpha: np.ndarray, beta: 
     -------
     Q, K, P : ndarray, shape (n, 4, 3) [m]
     """
-    R = body_rotation(phi)
     qk, qp = leg_vectors(alpha, beta, L1, L2)
-    Q = O[:, None, :] + np.einsum("nab,ib->nia", R, OQ_F)
-    K = Q + np.einsum("nab,nib->nia", R, qk)
-    P = Q + np.einsum("nab,nib->nia", R, qp)
+    phi_legs = phi[:, None]
+    Q = O[:, None, :] + rotate_pitch(OQ_F, phi_legs)
+    K = Q + rotate_pitch(qk, phi_legs)
+    P = Q + rotate_pitch(qp, phi_legs)
     return Q, K, P
 
 
@@ -135,7 +134,7 @@ def whole_body_com(O: np.ndarray, phi: np.ndarray, Q: np.ndarray, K: np.ndarray,
     ndarray, shape (n, 3)
         Whole-body CoM in ΣB [m].
     """
-    p_G = O + np.einsum("nab,b->na", body_rotation(phi), p_G_F)
+    p_G = O + rotate_pitch(p_G_F, phi)
     sum_L1 = 0.5 * (Q + K).sum(axis=1)
     sum_L2 = 0.5 * (K + P).sum(axis=1)
     return (m_G * p_G + m1 * sum_L1 + m2 * sum_L2) / (m_G + 4.0 * (m1 + m2))
