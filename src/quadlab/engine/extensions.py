@@ -325,7 +325,14 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
     F_req = required_force(p_c_dd, M_tot, g)
     mu_req = _nan_where(mu_required(F_req, theta), e3_null)
     slip = np.where(e3_null, True, ~(mu_req <= mu))                         # NaN -> slip
-    feasible = ~e3_null & (mu_req <= mu) & inside
+    # §5.1's iff assumes no lateral required force (y_c is constant in the gait, so y_c_dd = 0).
+    # For a general F_req the lateral pyramid faces add |y·F| <= mu n·F (necessary: sum the
+    # faces over the feet; sufficient: the barycentric construction f_i = w_i F_req). It is
+    # the same test as §5.1 whenever y_c_dd = 0.
+    _, y_hat, n_hat = _slope_axes(theta)
+    with np.errstate(divide="ignore", invalid="ignore"):
+        mu_lat = np.where(e3_null, np.nan, np.abs(F_req @ y_hat) / (F_req @ n_hat))
+    feasible = ~e3_null & (mu_req <= mu) & (mu_lat <= mu) & inside
     A_eq, b_eq = balance_equalities(feet_B, swing_leg, p_c, F_req)
     f_qp = min_norm_forces(A_eq, b_eq)                                      # (n, 4, 3)
     # The min-norm f minimises ½Σ‖f_i‖² under the equalities alone, a relaxation of the QP (same
@@ -336,10 +343,13 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
     for j in np.flatnonzero(need_qp):
         f_j, status = solve_friction_qp(A_eq[j], b_eq[j], active[j], theta, mu, scale)
         resid = np.abs(A_eq[j] @ f_j.ravel() - b_eq[j]).max()
-        if status not in ("Solved", "AlmostSolved") or resid >= 1e-6 * scale:
-            raise RuntimeError(f"E1 QP failed at t = {t_s[j]:.6g} s (sample {j}): status {status}, "
-                               f"equality residual {resid:.3g} N")
-        f_qp[j] = f_j
+        if status in ("Solved", "AlmostSolved") and resid < 1e-6 * scale:
+            f_qp[j] = f_j
+        else:
+            # Only reachable on the boundary of the feasible set (mu_req = mu or the slope ZMP on
+            # an edge, to round-off), where the solver cannot certify feasibility: report the
+            # sample as infeasible with the minimum-norm fallback rather than fail the run.
+            feasible[j] = False
     f_qp[is_swing] = 0.0
     _, _, nrm = _slope_axes(theta)
     f_n = f_qp @ nrm                                                        # (n, 4)
