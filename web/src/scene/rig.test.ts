@@ -6,7 +6,8 @@ import example2 from '../components/walk/__fixtures__/example2.json'
 import unreachable from '../components/walk/__fixtures__/unreachable.json'
 import { fromView, toView, VIEW_SCALE } from './frame'
 import { hipOffsetF, sectionShape } from './layout'
-import { domLabel, linkGeometry, RobotRig, supportLegs } from './rig'
+import { supportLegs } from './polygon'
+import { domLabel, linkGeometry, RobotRig } from './rig'
 import type { ResultDocument, Vec3 } from './types'
 
 const doc2 = example2 as unknown as ResultDocument

@@ -43,20 +43,8 @@ import {
   type SectionShape,
 } from './layout'
 import { COLORS, INSTRUMENT_COLORS, LEG_COLORS } from './palette'
+import { supportLegs } from './polygon'
 import type { DesignInput, ResultDocument, Vec3 } from './types'
-
-/** Cyclic order of the support quadrilateral, legs 1 → 2 → 4 → 3 (SPEC §3.5). */
-export const QUAD_ORDER = [1, 2, 4, 3] as const
-
-/**
- * Legs of the support polygon at a sample, in the cyclic order of SPEC §3.5: the quadrilateral
- * 1-2-4-3 when no leg swings, otherwise that order without the swing leg (SPEC §3.4).
- *
- * @param swingLeg - 0 for none, else 1…4 (`timeseries.swing_leg`).
- */
-export function supportLegs(swingLeg: number): number[] {
-  return QUAD_ORDER.filter((leg) => leg !== swingLeg)
-}
 
 /** Makes the DOM element of a label from its HTML (e.g. `Q<sub>1</sub>`) and a CSS class. */
 export type LabelFactory = (html: string, className: string) => HTMLElement
