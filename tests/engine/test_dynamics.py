@@ -474,3 +474,66 @@ def test_shape_errors_name_the_expected_shape():
     with pytest.raises(ValueError, match=r"beta with shape \(1, 4\)"):
         z = np.zeros((1, 4))
         dyn.joint_torques(z, np.zeros((2, 4)), z, z, z, z, [0], np.zeros((1, 4, 3)), 1, 1, 1, 1, 1)
+
+
+# --------------------------------------------------------------------------- full pipeline (SPEC §7)
+EXAMPLES = "/work/shared/spec/examples"
+
+
+def assert_printed(value, printed, sig=5):
+    """``value`` rounds to ``printed`` at ``sig`` significant figures (SPEC §7 prints 5)."""
+    if printed == 0:
+        assert abs(value) < 1e-9
+        return
+    half_ulp = 0.5 * 10 ** (math.floor(math.log10(abs(printed))) - sig + 1)
+    assert abs(value - printed) <= half_ulp * (1 + 1e-9), (value, printed)
+
+
+def _load(name):
+    import json
+    with open(f"{EXAMPLES}/{name}.input.json") as fh:
+        inp = json.load(fh)
+    with open(f"{EXAMPLES}/{name}.expected.json") as fh:
+        exp = json.load(fh)
+    return inp, exp
+
+
+@pytest.fixture(scope="module")
+def example2():
+    quadlab = pytest.importorskip("quadlab")
+    return quadlab.simulate(_load("example2_centre_column")[0])
+
+
+def _at(doc, t):
+    ts = doc["timeseries"]
+    j = int(np.flatnonzero(np.isclose(np.asarray(ts["t_s"]), t, atol=1e-9))[0])
+    return {k: np.asarray(v)[j] for k, v in ts.items()}
+
+
+@pytest.mark.parametrize("t,f_z,f_x1,tau", [
+    (2.50, [24.196, 34.491, 24.196, 34.491], -1.8148,
+     [(-1.0853, -7.6456), (-1.5471, -10.899), (-1.0853, -7.6456), (-1.5471, -10.899)]),
+    (15.00, [58.687, 0.0, 30.658, 28.029], -4.4018,
+     [(17.603, -4.7605), (1.9455, -0.025444), (9.1959, -2.4869), (8.4074, -2.2736)]),
+    (16.25, [58.687, 0.0, 31.063, 27.624], -4.4018,
+     [(17.603, -4.7605), (1.3157, -0.43473), (9.3174, -2.5197), (8.2858, -2.2408)]),
+])
+def test_spec_7_2_time_series_samples(example2, t, f_z, f_x1, tau):
+    row = _at(example2, t)
+    for v, p in zip(row["contact_force_B_N"][:, 2], f_z):
+        assert_printed(v, p)
+    assert_printed(row["contact_force_B_N"][0, 0], f_x1)
+    for i in range(4):
+        for v, p in zip(row["joint_torque_Nm"][i], tau[i]):
+            assert_printed(v, p)
+
+
+@pytest.mark.parametrize("name", ["example1_layout1_falls", "example2_centre_column",
+                                  "example3_level_earth_ellipse", "edge_unstable_initial_pose"])
+def test_peak_joint_torques_equal_reference(name):
+    # examples/*.expected.json: unrounded reference peaks of |tau| (SPEC §6.2), to 1e-9 relative
+    quadlab = pytest.importorskip("quadlab")
+    inp, exp = _load(name)
+    doc = quadlab.simulate(inp)
+    np.testing.assert_allclose(np.array(doc["summary"]["peak_abs_joint_torque_Nm"]),
+                               np.array(exp["summary"]["peak_abs_joint_torque_Nm"]), rtol=1e-9)

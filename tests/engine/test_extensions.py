@@ -425,3 +425,93 @@ def test_shape_error():
         ext.extensions(np.zeros(2), np.zeros((2, 4, 3)), np.zeros((3, 3)), np.zeros((2, 3)), np.zeros(2, int),
                        np.zeros((2, 4)), np.zeros((2, 4)), np.zeros(2), np.zeros((2, 4, 3)), np.zeros((2, 4, 2)),
                        M_tot=1, m1=1, m2=1, L1=1, L2=1, g=1, mu=0.1, theta=0.0)
+
+
+# --------------------------------------------------------------------------- full pipeline (SPEC §7.5)
+EXAMPLE2 = "/work/shared/spec/examples/example2_centre_column.input.json"
+
+
+def assert_printed(value, printed, sig=5):
+    """``value`` rounds to ``printed`` at ``sig`` significant figures (SPEC §7 prints 5)."""
+    if printed == 0:
+        assert abs(value) < 1e-9
+        return
+    half_ulp = 0.5 * 10 ** (math.floor(math.log10(abs(printed))) - sig + 1)
+    assert abs(value - printed) <= half_ulp * (1 + 1e-9), (value, printed)
+
+
+def _simulate(mu=None):
+    import json
+    quadlab = pytest.importorskip("quadlab")
+    with open(EXAMPLE2) as fh:
+        inp = json.load(fh)
+    if mu is not None:
+        inp.setdefault("gait", {})["mu"] = mu
+    return quadlab.simulate(inp)
+
+
+@pytest.fixture(scope="module")
+def example2():
+    return _simulate()
+
+
+def _ext_at(doc, t):
+    j = int(np.flatnonzero(np.isclose(np.asarray(doc["timeseries"]["t_s"]), t, atol=1e-9))[0])
+    return {k: np.asarray(v)[j] for k, v in doc["extensions"]["timeseries"].items()}
+
+
+def test_spec_7_5_support_sample(example2):
+    e = _ext_at(example2, 2.50)
+    assert_printed(e["mu_required"], 0.18849)
+    assert e["slip"] and not e["qp_feasible"] and e["unilateral_ok"]
+    for i, ref in ((0, (1.2932, 0, 23.890)), (2, (1.2932, 0, 23.890)),
+                   (1, (-0.60387, 0, 34.649)), (3, (-0.60387, 0, 34.649))):
+        for v, p in zip(e["qp_contact_force_B_N"][i], ref):
+            assert_printed(v, p)
+    for v, p in zip(e["zmp_slope_mm"], (-56.302, 0, -9.9276)):
+        assert_printed(v, p)
+    assert_printed(e["margin_slope_plane_mm"], 300.00)
+    for i, ref in ((0, (3.4904, 7.6835)), (2, (3.4904, 7.6835)), (1, (3.3845, 10.807)), (3, (3.3845, 10.807))):
+        for v, p in zip(e["actuator_torque_Nm"][i], ref):
+            assert_printed(v, p)
+    assert_printed(e["horizontal_force_residual_N"], -8.8036)
+    assert not e["vertical_force_negative"]
+
+
+def test_spec_7_5_swing_sample(example2):
+    e = _ext_at(example2, 15.00)
+    assert_printed(e["mu_required"], 0.17635)
+    assert e["slip"] and not e["qp_feasible"]
+    for i, ref in ((0, (-2.3148, -0.78403, 58.279)), (2, (0.85671, -0.78403, 31.262)),
+                   (3, (1.4612, 1.5681, 27.834))):
+        for v, p in zip(e["qp_contact_force_B_N"][i], ref):
+            assert_printed(v, p)
+    assert np.all(e["qp_contact_force_B_N"][1] == 0.0)
+    for v, p in zip(e["actuator_torque_Nm"][1], (1.9162, -0.16584)):          # E2, leg 2 swinging
+        assert_printed(v, p)
+    for v, p in zip(e["zmp_slope_mm"], (262.78, 0, 46.336)):
+        assert_printed(v, p)
+    assert_printed(e["margin_slope_plane_mm"], 132.32)
+    for v, p in zip(e["actuator_torque_Nm"][0], (-14.680, 5.3448)):
+        assert_printed(v, p)
+    assert_printed(e["horizontal_force_residual_N"], -8.8036)
+
+
+def test_spec_7_5_mu_0_6_qp_equals_min_norm(example2):
+    # "With mu = 0.6 the QP is feasible at both samples, and its solution equals the minimum-norm
+    # forces above: no friction limit is active."
+    doc = _simulate(mu=0.6)
+    for t in (2.50, 15.00):
+        e6, e1 = _ext_at(doc, t), _ext_at(example2, t)
+        assert e6["qp_feasible"] and not e6["slip"] and e6["unilateral_ok"]
+        np.testing.assert_allclose(e6["qp_contact_force_B_N"], e1["qp_contact_force_B_N"], atol=1e-9)
+
+
+def test_example2_extension_summary_consistent(example2):
+    s = example2["extensions"]["summary"]
+    ts = {k: np.asarray(v) for k, v in example2["extensions"]["timeseries"].items()}
+    assert s["slip_any"] is True and s["first_slip_t_s"] == 0.0     # tan 10° > 0.1 from the start
+    assert s["mu_required_max"] == pytest.approx(np.max(ts["mu_required"].astype(float)), rel=1e-15)
+    assert s["fell_slope_zmp"] is False and s["vertical_force_negative_any"] is False
+    # in the quasi-static gait mu_req ≈ tan θ (§5.1)
+    assert np.all(np.abs(ts["mu_required"].astype(float) - math.tan(math.radians(10))) < 0.02)
