@@ -7,6 +7,7 @@ POINTS_PER_QUESTION = 5  # SPEC §4.26: 12 questions × 5 points
 QUESTIONS_PER_ATTEMPT = 12
 DEFAULT_REL_TOL = 0.005  # SPEC §4.26, a teacher setting
 ABS_TOL = 0.01  # SPEC §4.26, in the displayed unit
+ROUNDING_SLACK = 1e-9  # relative: an answer typed exactly at the bound (1.01 for 1.0) is accepted
 
 
 def tolerance(key: float, rel_tol: float = DEFAULT_REL_TOL) -> float:
@@ -31,5 +32,6 @@ def grade(question, answer, key, rel_tol: float = DEFAULT_REL_TOL) -> int:
     if question.kind == "numeric":
         if isinstance(answer, bool) or not isinstance(answer, (int, float)) or not math.isfinite(answer):
             return 0
-        return POINTS_PER_QUESTION if abs(float(answer) - float(key)) <= tolerance(float(key), rel_tol) else 0
+        bound = tolerance(float(key), rel_tol) * (1.0 + ROUNDING_SLACK)
+        return POINTS_PER_QUESTION if abs(float(answer) - float(key)) <= bound else 0
     return POINTS_PER_QUESTION if isinstance(answer, str) and answer.strip().upper() == key else 0
