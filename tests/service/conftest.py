@@ -1,0 +1,68 @@
+"""Fixtures: a throw-away database (SQLite under tmp_path; PostgreSQL when QUADLAB_TEST_POSTGRES_URL is set)."""
+from __future__ import annotations
+
+import json
+import os
+import sys
+from pathlib import Path
+
+import pytest
+from sqlalchemy import create_engine, text
+
+EXAMPLES = Path(__file__).resolve().parents[2].parent / "shared" / "spec" / "examples"
+POSTGRES_URL = os.environ.get("QUADLAB_TEST_POSTGRES_URL")
+sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "assessment"))  # quiz_reference
+
+
+def example(name: str) -> dict:
+    """A SPEC §7 input document (examples/NAME.input.json)."""
+    return json.loads((EXAMPLES / f"{name}.input.json").read_text())
+
+
+def expected(name: str) -> dict:
+    """The independent expected values of a SPEC §7 vector (examples/NAME.expected.json)."""
+    return json.loads((EXAMPLES / f"{name}.expected.json").read_text())
+
+
+def _reset_postgres(url: str) -> None:
+    engine = create_engine(url)
+    with engine.begin() as conn:
+        conn.execute(text("DROP SCHEMA IF EXISTS public CASCADE"))
+        conn.execute(text("CREATE SCHEMA public"))
+    engine.dispose()
+
+
+@pytest.fixture(params=["sqlite", "postgresql"])
+def database_url(request, tmp_path) -> str:
+    if request.param == "sqlite":
+        return f"sqlite:///{tmp_path / 'data' / 'quadlab.db'}"
+    if not POSTGRES_URL:
+        pytest.skip("QUADLAB_TEST_POSTGRES_URL is not set")
+    _reset_postgres(POSTGRES_URL)
+    return POSTGRES_URL
+
+
+@pytest.fixture
+def static_dir(tmp_path) -> Path:
+    dist = tmp_path / "dist"
+    (dist / "assets").mkdir(parents=True)
+    (dist / "index.html").write_text("<!doctype html><title>quadlab-test-index</title>")
+    (dist / "assets" / "app.js").write_text("console.log('quadlab')")
+    return dist
+
+
+@pytest.fixture
+def app(database_url, static_dir):
+    from quadlab.service.app import create_app
+
+    application = create_app(database_url, static_dir=static_dir)
+    yield application
+    application.state.engine.dispose()
+
+
+@pytest.fixture
+def client(app):
+    from fastapi.testclient import TestClient
+
+    with TestClient(app) as c:
+        yield c

@@ -1,0 +1,353 @@
+"""Attempts: tokens, the step-order rule, runs (fall → step 4, unreachable → 3), questions, grade, teachers."""
+from __future__ import annotations
+
+import copy
+import uuid
+
+import orjson
+import pytest
+
+from conftest import example
+from quiz_reference import STABILITY_POINTS_ROUNDED, reference_answers
+from student import Student
+
+EX2 = "example2_centre_column"
+
+
+def _answer_all(s: Student, step: int, right: bool | None = True) -> int:
+    """Answer every question of a step: right or wrong for Example 2, a guess (right None) for other designs."""
+    refs = reference_answers()
+    expected_points = 0
+    for q in s.questions():
+        if q["step_number"] != step or q["submitted"]:
+            continue
+        if right is None:
+            r = s.answer(q["id"], 1.0 if q["kind"] == "numeric" else "A")
+            assert r.status_code == 200, r.text
+            expected_points += r.json()["points"]
+            continue
+        if q["kind"] == "numeric":
+            value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
+        else:
+            value = _correct_letter(s, q) if right else _wrong_letter(s, q)
+        r = s.answer(q["id"], value)
+        assert r.status_code == 200, r.text
+        out = r.json()
+        assert out["points"] == (5 if right else 0) and out["correct"] is right
+        assert out["reference"]["formula"] and out["answer"] is not None
+        expected_points += out["points"]
+    return expected_points
+
+
+def _correct_letter(s: Student, q: dict) -> str:
+    from quadlab.assessment import BY_ID
+
+    formula = BY_ID[q["id"]].formula  # the bank's correct option, located in the student's shuffled list
+    return next(o["id"] for o in q["options"] if o["latex"] == formula)
+
+
+def _wrong_letter(s: Student, q: dict) -> str:
+    return next(o["id"] for o in q["options"] if o["id"] != _correct_letter(s, q))
+
+
+def _to_walk(s: Student, doc: dict, right: bool = True) -> int:
+    s.ok(1)
+    s.design_steps(doc)
+    pts = _answer_all(s, 7, right)
+    s.ok(7)
+    pts += _answer_all(s, 8, right)
+    s.ok(8)
+    return pts
+
+
+# --- tokens and existence --------------------------------------------------------------------------
+
+def test_create_attempt_and_tokens(client):
+    s = Student(client)
+    c = s.created
+    assert c["next_step"] == 1 and c["status"] == "in_progress" and c["questions_total"] == 12
+    assert len(c["steps"]) == 13 and [st["name"] for st in c["steps"]][:3] == ["intro", "environment", "frame"]
+    assert client.get(s.url()).status_code == 403
+    assert client.get(s.url(), headers={"X-Attempt-Token": "wrong"}).status_code == 403
+    other = Student(client, name="李四", number="2024002")
+    assert client.get(s.url(), headers=other.headers).status_code == 403, "another student's token"
+    assert client.put(s.url("/steps/1"), json={"inputs": {}}, headers=other.headers).status_code == 403
+    assert client.post(s.url("/runs"), headers=other.headers).status_code == 403
+    r = client.post(s.url("/questions/m_body/answer"), json={"answer": 1}, headers=other.headers)
+    assert r.status_code == 403 and r.json()["errors"][0]["code"] == "E_FORBIDDEN"
+    assert s.state()["student_name"] == "张三"
+
+
+def test_attempt_that_does_not_exist(client):
+    s = Student(client)
+    missing = f"/api/attempts/{uuid.uuid4()}"
+    for r in (client.get(missing, headers=s.headers),
+              client.put(missing + "/steps/1", json={"inputs": {}}, headers=s.headers),
+              client.post(missing + "/runs", headers=s.headers),
+              client.get(missing + "/questions", headers=s.headers),
+              client.post(missing + "/finish", headers=s.headers),
+              client.get("/api/attempts/not-a-uuid", headers=s.headers)):
+        assert r.status_code == 404 and r.json()["errors"][0]["code"] == "E_NOT_FOUND"
+
+
+def test_unknown_class_code(client):
+    r = client.post("/api/attempts", json={"student_name": "a", "student_number": "1", "class_code": "ZZZZZZ"})
+    assert r.status_code == 404 and r.json()["errors"][0]["field"] == "class_code"
+
+
+# --- step order ------------------------------------------------------------------------------------
+
+def test_step_order_rule(client):
+    s = Student(client)
+    r = s.put(3, {"frame": {"material": "steel"}})
+    assert r.status_code == 409
+    err = r.json()["errors"][0]
+    assert err["code"] == "E_STEP_ORDER" and err["next_step"] == 1 and "步" in err["message"]
+    assert s.put(14).status_code == 404 and s.put(0).status_code == 404
+    s.ok(1)
+    st = s.ok(1, result={"viewed": True})  # a repeat
+    assert st["steps"][0]["repeat_count"] == 2 and st["next_step"] == 2
+    assert st["steps"][0]["result"] == {"viewed": True}
+    assert st["steps"][0]["started_at"] and st["steps"][0]["ended_at"]
+    s.ok(2, {"slope_deg": 10, "gravity": {"environment": "moon"}})
+    assert s.put(4, {"layout": {}}).status_code == 409, "step 3 first"
+    st = s.ok(1)  # returning to an earlier step is allowed and keeps the progress
+    assert st["next_step"] == 3 and st["steps"][0]["repeat_count"] == 3
+
+
+def test_open_step_records_the_start(client):
+    s = Student(client)
+    assert client.post(s.url("/steps/2/open"), headers=s.headers).status_code == 409
+    assert client.post(s.url("/steps/1/open"), headers=s.headers).status_code == 200
+    st = s.ok(1)
+    assert st["steps"][0]["started_at"] <= st["steps"][0]["ended_at"]
+
+
+def test_design_steps_are_validated_as_typed(client):
+    s = Student(client)
+    s.ok(1)
+    r = s.put(2, {"slope_deg": 45, "gravity": {"environment": "moon"}})
+    assert r.status_code == 422
+    errs = r.json()["errors"][0]["errors"]
+    assert [(e["code"], e["field"]) for e in errs] == [("E_RANGE", "slope_deg")]
+    assert errs[0]["message"] and errs[0]["message_en"]
+    s.ok(2, {"slope_deg": 10, "gravity": {"environment": "moon"}})
+    r = s.put(3, {"frame": {"material": "steel", "length_mm": 100}})
+    assert r.status_code == 422 and r.json()["errors"][0]["errors"][0]["field"] == "frame.length_mm"
+    r = s.put(3, {"frame": {"material": "steel"}, "layout": {}})
+    assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_FIELD"
+    s.ok(3, {"frame": {"material": "steel"}})
+    r = s.put(4, {"layout": {"1": "camera", "2": "camera"}})
+    assert r.status_code == 422
+    assert {e["code"] for e in r.json()["errors"][0]["errors"]} >= {"E_LAYOUT_DUPLICATE"}
+
+
+# --- questions -------------------------------------------------------------------------------------
+
+def _scan_for(values, text: str) -> list:
+    """Which of the values appear in text, in the forms a JSON writer would use."""
+    found = []
+    for v in values:
+        forms = {orjson.dumps(v).decode(), repr(v), f"{v:.6g}", f"{v:.4f}", f"{v:.3f}"}
+        forms = {f for f in forms if len(f.strip("-0.")) >= 3}  # skip forms too short to be meaningful
+        if any(f in text for f in forms):
+            found.append(v)
+    return found
+
+
+def test_no_answer_key_before_submission(client):
+    import quadlab
+    from quadlab.assessment import BY_ID, reference_value
+
+    s = Student(client)
+    s.ok(1)
+    s.design_steps(example(EX2))
+    result = quadlab.simulate(example(EX2))
+    qs = s.questions()
+    numeric_keys = [reference_value(BY_ID[q["id"]], result) for q in qs if q["kind"] == "numeric"]
+    for body in (client.get(s.url("/questions"), headers=s.headers).text,
+                 client.get(s.url(), headers=s.headers).text):
+        assert _scan_for([k for k in numeric_keys if k not in (0.0,)], body) == []
+        for q in qs:
+            assert q["submitted"] is False and q["reference"] is None and q["points"] is None
+            assert BY_ID[q["id"]].formula not in body or BY_ID[q["id"]].kind == "choice"
+        assert "tolerance" not in body and '"key"' not in body
+    # after submitting ONE question, its reference appears, the others stay hidden
+    first = next(q for q in qs if q["step_number"] == 7)
+    s.answer(first["id"], 0.123 if first["kind"] == "numeric" else "A")
+    again = {q["id"]: q for q in s.questions()}
+    assert again[first["id"]]["reference"] is not None
+    assert all(q["reference"] is None for qid, q in again.items() if qid != first["id"])
+
+
+def test_question_answered_twice(client):
+    s = Student(client)
+    s.ok(1)
+    s.design_steps(example(EX2))
+    q = next(q for q in s.questions() if q["step_number"] == 7)
+    first = s.answer(q["id"], 1.0 if q["kind"] == "numeric" else "A")
+    assert first.status_code == 200
+    second = s.answer(q["id"], 2.0 if q["kind"] == "numeric" else "B")
+    assert second.status_code == 409 and second.json()["errors"][0]["code"] == "E_ALREADY_ANSWERED"
+    kept = {x["id"]: x for x in s.questions()}[q["id"]]
+    assert kept["answer"] == first.json()["answer"] and kept["points"] == first.json()["points"]
+
+
+def test_question_errors(client):
+    s = Student(client)
+    s.ok(1)
+    qs = s.questions()
+    q7 = next(q for q in qs if q["step_number"] == 7)
+    r = s.answer(q7["id"], 1.0)
+    assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER", "step 7 not reached"
+    assert s.answer("no_such_question", 1).status_code == 404
+    s.design_steps(example(EX2))
+    num = next((q for q in qs if q["step_number"] == 7 and q["kind"] == "numeric"), None)
+    if num is not None:
+        r = s.answer(num["id"], "twelve")
+        assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_ANSWER"
+    ch = next((q for q in qs if q["step_number"] == 7 and q["kind"] == "choice"), None)
+    if ch is not None:
+        assert s.answer(ch["id"], "Z").status_code == 422
+    r = s.put(7)
+    assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_QUESTIONS_OPEN"
+
+
+def test_question_step_of_a_later_stage_is_refused(client):
+    s = Student(client)
+    s.ok(1)
+    s.design_steps(example(EX2))
+    q10 = next(q for q in s.questions() if q["step_number"] == 10)
+    r = s.answer(q10["id"], 1.0 if q10["kind"] == "numeric" else "A")
+    assert r.status_code == 409 and r.json()["errors"][0]["next_step"] == 7
+
+
+# --- the whole experiment, fall and unreachable ------------------------------------------------------
+
+def test_complete_experiment_and_grade(client):
+    cls = client.post("/api/classes", json={"name": "理论力学 1 班", "teacher_name": "王老师"}).json()
+    s = Student(client, class_code=cls["code"])
+    points = _to_walk(s, example(EX2), right=True)
+    assert s.put(9).status_code == 409, "the walk needs a completed run"
+    r = s.run(stride=100)
+    assert r.status_code == 200, r.text
+    body = r.json()
+    assert body["run"]["status"] == "completed" and body["run"]["counts_for_grade"] is True
+    assert body["return_to"] is None and body["result"]["summary"]["s_bar"] == pytest.approx(0.8227019558064943)
+    assert body["result"]["timeseries"]["sample_index"][1] == 100
+    s.ok(9)
+    # stability and dynamics: two right, then the rest wrong → the arithmetic shows in the grade
+    wrong = 0
+    for step in (10, 11):
+        qs = [q for q in s.questions() if q["step_number"] == step]
+        for i, q in enumerate(qs):
+            right = not (step == 11 and i > 0)
+            refs = reference_answers()
+            if q["kind"] == "numeric":
+                value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
+            else:
+                value = _correct_letter(s, q) if right else _wrong_letter(s, q)
+            out = s.answer(q["id"], value).json()
+            assert out["points"] == (5 if right else 0), (q["id"], out)
+            points += out["points"]
+            wrong += not right
+        s.ok(step)
+    assert wrong == 2 and points == 50
+    state = s.ok(12)
+    assert state["steps"][11]["result"]["grade"] == pytest.approx(50 + STABILITY_POINTS_ROUNDED)
+    assert state["quiz_points"] == 50 and state["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
+    assert state["grade"] == pytest.approx(82.9)
+    assert client.post(s.url("/finish"), headers=s.headers).json()["status"] == "finished"
+    assert s.put(3, {"frame": {"material": "steel"}}).json()["errors"][0]["code"] == "E_FINISHED"
+    assert s.ok(13, {"printed": True})["steps"][12]["repeat_count"] == 1, "the report may still be saved"
+    # every step is recorded with its repeat count
+    assert all(st["repeat_count"] >= 1 for st in s.state()["steps"])
+    # the teacher sees it; another teacher cannot
+    res = client.get(f"/api/classes/{cls['code']}/results", headers={"X-Teacher-Token": cls["teacher_token"]})
+    assert res.status_code == 200
+    row = res.json()["attempts"][0]
+    assert row["student_number"] == "2024001" and row["grade"] == pytest.approx(82.9) and row["status"] == "finished"
+    other = client.post("/api/classes", json={"name": "2 班", "teacher_name": "赵老师"}).json()
+    r = client.get(f"/api/classes/{cls['code']}/results", headers={"X-Teacher-Token": other["teacher_token"]})
+    assert r.status_code == 403
+    assert client.get(f"/api/classes/{cls['code']}/results").status_code == 403
+    assert client.get("/api/classes/NOPE99/results", headers={"X-Teacher-Token": "x"}).status_code == 404
+    assert client.get(f"/api/classes/{other['code']}/results",
+                      headers={"X-Teacher-Token": other["teacher_token"]}).json()["attempts"] == []
+
+
+def test_fall_sends_the_student_back_to_the_instruments(client):
+    s = Student(client)
+    quiz = _to_walk(s, example("example1_layout1_falls"), right=None)
+    r = s.run()
+    assert r.status_code == 200
+    body = r.json()
+    assert body["run"]["status"] == "fell" and body["run"]["counts_for_grade"] is False
+    back = body["return_to"]
+    assert back["step"] == 4 and back["reason"] == "fell"
+    assert back["first_exit"]["sample_index"] == 3001 and back["first_exit"]["phase_label"] == "BR"
+    st = s.state()
+    assert st["next_step"] == 4 and st["quiz_points"] == quiz, "quiz points kept"
+    assert st["questions_answered"] == 6
+    assert st["stability_points"] is None and st["grade"] is None
+    assert s.put(5, {"legs": example(EX2)["legs"]}).status_code == 409, "back at the instrument step"
+    # a new layout, then the steps again; the answered questions stay answered
+    s.ok(4, {"layout": example(EX2)["layout"]})
+    s.design_steps(example(EX2), steps=(5, 6))
+    s.ok(7)
+    s.ok(8)
+    r = s.run()
+    assert r.json()["run"]["status"] == "completed" and r.json()["return_to"] is None
+    assert s.state()["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
+
+
+def test_unreachable_sends_the_student_back_to_the_geometry(client):
+    s = Student(client)
+    quiz = _to_walk(s, example("edge_unreachable_plan"), right=None)
+    body = s.run().json()
+    assert body["run"]["status"] == "unreachable"
+    assert body["return_to"]["step"] == 3 and body["return_to"]["steps"] == [3, 4, 5, 6]
+    assert body["return_to"]["unreachable"]["reason"] == "too_far"
+    st = s.state()
+    assert st["next_step"] == 3 and st["grade"] is None and st["quiz_points"] == quiz
+    assert s.put(4, {"layout": example(EX2)["layout"]}).status_code == 409
+
+
+def test_only_dt_001_counts_and_the_first_completed_run(client):
+    s = Student(client)
+    doc = example(EX2)
+    doc["dt_s"] = 0.02
+    _to_walk(s, doc)
+    run = s.run().json()["run"]
+    assert run["status"] == "completed" and run["dt_s"] == 0.02 and run["counts_for_grade"] is False
+    assert s.state()["grade"] is None and s.state()["stability_points"] is None
+    # back to the gait step with Δt = 0.01 s: this run counts
+    s.ok(6, {"swing_trajectory": "rectangle", "dt_s": 0.01})
+    assert s.run().json()["run"]["counts_for_grade"] is True
+    assert s.state()["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
+    # a later completed run with another shape does not replace the first counted one
+    s.ok(6, {"swing_trajectory": "ellipse"})
+    later = s.run().json()["run"]
+    assert later["counts_for_grade"] is True and later["s_bar"] != pytest.approx(0.8227019558064943, rel=1e-9)
+    st = s.state()
+    assert st["graded_run_id"] == st["runs_list"][1]["id"]
+    assert st["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
+
+
+def test_class_settings_are_read_only_for_students(client):
+    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t",
+                                            "settings": {"gait": {"T_su_s": 5, "T_sw_s": 5}}}).json()
+    s = Student(client, class_code=cls["code"])
+    s.ok(1)
+    s.design_steps(example(EX2), steps=(2, 3, 4, 5))
+    r = s.put(6, {"swing_trajectory": "rectangle", "gait": {"T_su_s": 10}})
+    assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_TEACHER_SETTING"
+    st = s.ok(6, {"swing_trajectory": "rectangle"})
+    assert st["design"]["gait"] == {"T_su_s": 5, "T_sw_s": 5} and st["teacher_settings"]["gait"]["T_su_s"] == 5
+
+
+def test_finish_needs_the_result_step(client):
+    s = Student(client)
+    s.ok(1)
+    r = client.post(s.url("/finish"), headers=s.headers)
+    assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER"
