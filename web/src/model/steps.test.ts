@@ -43,11 +43,23 @@ describe("steps", () => {
     expect(progress(walkTo(4))).toBeCloseTo(4 / 13);
   });
 
-  it("sends a fallen robot back to the instruments and an unreachable one to the frame", () => {
-    const s = walkTo(11);
-    expect(sendBack(afterRun(s, "fell")).current).toBe("instruments");
+  it("shows a fall on the result step, then sends it back to the instruments", () => {
+    const s = walkTo(6); // saved through gait, now at masses
+    const fell = afterRun(s, "fell");
+    expect(fell.current).toBe("result");
+    const back = sendBack(fell);
+    expect(back.current).toBe("instruments");
+    expect(back.runStatus).toBeNull();
+    expect(back.done).toEqual(["intro", "environment", "frame"]);
+    expect(canOpen(back, "legs")).toBe(false);
+  });
+
+  it("sends an unreachable plan back to the frame step and keeps a completed run going", () => {
+    const s = walkTo(6);
     expect(sendBack(afterRun(s, "unreachable")).current).toBe("frame");
-    expect(sendBack(afterRun(s, "completed")).current).toBe(s.current);
+    const ok = afterRun(s, "completed");
+    expect(ok.current).toBe("masses");
+    expect(sendBack(ok)).toEqual(ok);
   });
 
   it("drops the result steps when the design changes", () => {

@@ -93,13 +93,22 @@ export function sendBackStep(status: RunStatus): StepId | null {
   return null;
 }
 
-/** Record a run's status (the student goes on to the result steps and sees it there). */
+/**
+ * Record a run's status. A completed run lets the student go on; a fall or an unreachable plan
+ * opens the result step, which shows the reason at that instant and sends the student back.
+ */
 export function afterRun(state: StepState, status: RunStatus): StepState {
-  return { ...state, runStatus: status };
+  const s = { ...state, runStatus: status };
+  return status === "completed" ? s : { ...s, current: "result" };
 }
 
-/** Send the student back after a fall or an unreachable run (quiz points stay on the server). */
+/**
+ * Send the student back after a fall or an unreachable run (quiz points stay on the server):
+ * the target step and every later one must be saved again.
+ */
 export function sendBack(state: StepState): StepState {
   const back = state.runStatus ? sendBackStep(state.runStatus) : null;
-  return back ? { ...state, current: back } : state;
+  if (!back) return state;
+  const i = stepIndex(back);
+  return { ...state, current: back, runStatus: null, done: state.done.filter((s) => stepIndex(s) < i) };
 }

@@ -1,0 +1,89 @@
+<script setup lang="ts">
+import { computed, watch, type Component } from "vue";
+import { useI18n } from "vue-i18n";
+import BusyOverlay from "./components/common/BusyOverlay.vue";
+import ProgressBar from "./components/common/ProgressBar.vue";
+import { LOCALES, type Locale } from "./i18n";
+import { STEP_IDS, stepNumber, type StepId } from "./model/steps";
+import { back, markOpened, saveAndNext, state, stepErrors } from "./stores/experiment";
+import StepDynamics from "./views/StepDynamics.vue";
+import StepEnvironment from "./views/StepEnvironment.vue";
+import StepFrame from "./views/StepFrame.vue";
+import StepGait from "./views/StepGait.vue";
+import StepInstruments from "./views/StepInstruments.vue";
+import StepIntro from "./views/StepIntro.vue";
+import StepKinematics from "./views/StepKinematics.vue";
+import StepLegs from "./views/StepLegs.vue";
+import StepMasses from "./views/StepMasses.vue";
+import StepReport from "./views/StepReport.vue";
+import StepResult from "./views/StepResult.vue";
+import StepStability from "./views/StepStability.vue";
+import StepWalk from "./views/StepWalk.vue";
+
+const VIEWS: Record<StepId, Component> = {
+  intro: StepIntro,
+  environment: StepEnvironment,
+  frame: StepFrame,
+  instruments: StepInstruments,
+  legs: StepLegs,
+  gait: StepGait,
+  masses: StepMasses,
+  kinematics: StepKinematics,
+  walk: StepWalk,
+  stability: StepStability,
+  dynamics: StepDynamics,
+  result: StepResult,
+  report: StepReport,
+};
+const { locale } = useI18n();
+const current = computed(() => state.steps.current);
+const blocked = computed(() => stepErrors(current.value).length > 0);
+const isLast = computed(() => current.value === "report");
+const introMissing = computed(() => current.value === "intro" && (!state.student.name.trim() || !state.student.number.trim()));
+const nextBlocked = computed(
+  () => blocked.value || introMissing.value || (current.value === "result" && state.result?.status !== "completed"),
+);
+
+function setLocale(l: Locale) {
+  locale.value = l;
+  document.documentElement.lang = l;
+}
+watch(current, (s) => void markOpened(s));
+</script>
+
+<template>
+  <header class="top no-print">
+    <div>
+      <h1>{{ $t("app.title") }}</h1>
+      <small class="muted">{{ $t("app.subtitle") }}</small>
+    </div>
+    <div class="lang" role="group" :aria-label="$t('app.language')">
+      <button
+        v-for="l in LOCALES"
+        :key="l"
+        type="button"
+        :class="{ active: locale === l }"
+        :aria-pressed="locale === l"
+        :data-testid="`lang-${l}`"
+        @click="setLocale(l)"
+      >
+        {{ l === "zh-CN" ? "中文" : "English" }}
+      </button>
+    </div>
+  </header>
+  <ProgressBar class="no-print" />
+  <main>
+    <h2 data-testid="step-title">{{ stepNumber(current) }}. {{ $t(`steps.${current}`) }}</h2>
+    <p v-if="state.error" class="error banner" role="alert" data-testid="api-error">
+      {{ locale === "en" ? state.error.message_en : state.error.message }}
+    </p>
+    <component :is="VIEWS[current]" :data-testid="`view-${current}`" />
+    <footer class="nav no-print">
+      <button type="button" data-testid="btn-back" :disabled="current === STEP_IDS[0]" @click="back">{{ $t("app.back") }}</button>
+      <button v-if="!isLast" type="button" class="primary" data-testid="btn-next" :disabled="nextBlocked" @click="saveAndNext">
+        {{ current === "gait" ? $t("gait.run") : $t("app.next") }}
+      </button>
+    </footer>
+  </main>
+  <BusyOverlay />
+</template>

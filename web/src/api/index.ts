@@ -1,0 +1,87 @@
+// The one place the front end talks to the service (JSON API under /api), through the client
+// generated from the OpenAPI schema.
+import { ApiError, http, toError, unwrap, type Schemas } from "./client";
+import type { InputDocument } from "../model/document";
+import type { ResultDoc } from "../model/result";
+import type { FieldError } from "../model/validate";
+
+export { ApiError };
+export type Question = Schemas["QuestionView"];
+export type AnswerResult = Schemas["AnswerResult"];
+export type AttemptState = Schemas["AttemptState"];
+export type RunResponse = Omit<Schemas["RunResponse"], "result"> & { result: ResultDoc };
+
+export interface AttemptInfo {
+  id: string;
+  token: string;
+}
+
+const hdr = (a: AttemptInfo) => ({ "x-attempt-token": a.token });
+
+/** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
+export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
+  const { data, error, response } = await http.POST("/api/simulations", { body: doc as unknown as Record<string, never> });
+  if (response.status === 422 && error && "errors" in (error as object)) {
+    return { errors: (error as { errors: FieldError[] }).errors };
+  }
+  if (!response.ok || !data) throw toError(response.status, error);
+  return { result: data as unknown as ResultDoc };
+}
+
+export async function createAttempt(body: Schemas["AttemptCreate"]): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
+  const s = await unwrap(http.POST("/api/attempts", { body }));
+  return { id: s.attempt_id, token: s.attempt_token, state: s };
+}
+
+export const getAttempt = (a: AttemptInfo) =>
+  unwrap(http.GET("/api/attempts/{attempt_id}", { params: { path: { attempt_id: a.id }, header: hdr(a) } }));
+
+export const openStep = (a: AttemptInfo, number: number) =>
+  unwrap(http.POST("/api/attempts/{attempt_id}/steps/{number}/open", { params: { path: { attempt_id: a.id, number }, header: hdr(a) } }));
+
+export const saveStep = (a: AttemptInfo, number: number, inputs: Record<string, unknown>, result?: Record<string, unknown> | null) =>
+  unwrap(
+    http.PUT("/api/attempts/{attempt_id}/steps/{number}", {
+      params: { path: { attempt_id: a.id, number }, header: hdr(a) },
+      body: { inputs, result: result ?? null },
+    }),
+  );
+
+/** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run). */
+export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunResponse | { errors: FieldError[] }> {
+  const { data, error, response } = await http.POST("/api/attempts/{attempt_id}/runs", {
+    params: { path: { attempt_id: a.id }, header: hdr(a) },
+    body: { timeseries_stride: stride },
+  });
+  if (response.status === 422 && error && "errors" in (error as object)) {
+    const errs = (error as { errors: FieldError[] }).errors;
+    if (errs.every((e) => e.field)) return { errors: errs };
+  }
+  if (!response.ok || !data) throw toError(response.status, error);
+  return data as unknown as RunResponse;
+}
+
+export const listQuestions = (a: AttemptInfo) =>
+  unwrap(http.GET("/api/attempts/{attempt_id}/questions", { params: { path: { attempt_id: a.id }, header: hdr(a) } }));
+
+export const answerQuestion = (a: AttemptInfo, qid: string, answer: number | string) =>
+  unwrap(
+    http.POST("/api/attempts/{attempt_id}/questions/{question_id}/answer", {
+      params: { path: { attempt_id: a.id, question_id: qid }, header: hdr(a) },
+      body: { answer },
+    }),
+  );
+
+export const finishAttempt = (a: AttemptInfo) =>
+  unwrap(http.POST("/api/attempts/{attempt_id}/finish", { params: { path: { attempt_id: a.id }, header: hdr(a) } }));
+
+export async function shareDesign(doc: InputDocument): Promise<{ code: string }> {
+  const { data, error, response } = await http.POST("/api/designs", { body: doc as unknown as Record<string, never> });
+  if (!response.ok || !data) throw toError(response.status, error);
+  return { code: data.code };
+}
+
+export async function loadDesign(code: string): Promise<{ code: string; design: InputDocument }> {
+  const d = await unwrap(http.GET("/api/designs/{code}", { params: { path: { code } } }));
+  return { code: d.code, design: d.document as unknown as InputDocument };
+}

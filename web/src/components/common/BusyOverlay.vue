@@ -1,0 +1,10 @@
+<script setup lang="ts">
+import { state } from "../../stores/experiment";
+</script>
+
+<template>
+  <div v-if="state.busy" class="busy" role="status" aria-live="polite" data-testid="busy">
+    <div class="spinner" />
+    <span>{{ $t("app.busy") }}</span>
+  </div>
+</template>

@@ -1,0 +1,11 @@
+<script setup lang="ts">
+import katex from "katex";
+import { computed } from "vue";
+
+const props = defineProps<{ tex: string; display?: boolean }>();
+const html = computed(() => katex.renderToString(props.tex, { throwOnError: false, displayMode: props.display ?? true }));
+</script>
+
+<template>
+  <span class="formula" v-html="html" />
+</template>

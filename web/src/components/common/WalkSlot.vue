@@ -1,0 +1,22 @@
+<script setup lang="ts">
+// Mounts the walk panel (web/src/components/walk/WalkPanel.vue, three.js + ECharts) as a lazy
+// chunk, so the initial bundle stays small; a placeholder shows until it is loaded.
+import { defineAsyncComponent, h, type Component } from "vue";
+import type { InputDocument } from "../../model/document";
+import type { ResultDoc } from "../../model/result";
+
+defineProps<{ result: ResultDoc; design: InputDocument; mode?: "walk" | "pose"; highlightTime?: number }>();
+
+const modules = import.meta.glob("../walk/WalkPanel.vue");
+const loader = modules["../walk/WalkPanel.vue"];
+const Placeholder: Component = { render: () => h("div", { class: "walk-placeholder", "data-testid": "walk-placeholder" }, "3D") };
+const Panel: Component = loader
+  ? defineAsyncComponent({ loader: loader as () => Promise<Component>, loadingComponent: Placeholder, delay: 0 })
+  : Placeholder;
+</script>
+
+<template>
+  <div class="walk-slot" data-testid="walk-slot">
+    <component :is="Panel" :result="result" :design="design" :mode="mode ?? 'walk'" :highlight-time="highlightTime" />
+  </div>
+</template>

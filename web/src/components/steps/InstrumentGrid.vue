@@ -1,0 +1,118 @@
+<script setup lang="ts">
+// Instruments dragged onto the frame's 3×3 grid (HTML5 drag and drop), with a keyboard
+// alternative: select an instrument, then press Enter/Space on a cell. The live loaded-frame CoM
+// marker (SPEC §4.2 preview) moves as they are placed.
+import { computed, ref } from "vue";
+import { useI18n } from "vue-i18n";
+import { INSTRUMENT_KEYS, INSTRUMENTS, type InstrumentKey } from "../../model/catalog";
+import { cellCentre, loadedFrameCom } from "../../model/preview";
+import { state } from "../../stores/experiment";
+
+const { locale } = useI18n();
+const selected = ref<InstrumentKey | null>(null);
+const name = (k: InstrumentKey) => (locale.value === "en" ? INSTRUMENTS[k].en : INSTRUMENTS[k].zh);
+const placedCell = (k: InstrumentKey) => Object.entries(state.doc.layout).find(([, v]) => v === k)?.[0];
+const cells = [1, 2, 3, 4, 5, 6, 7, 8, 9];
+
+function place(cell: number, key: InstrumentKey) {
+  const layout = { ...state.doc.layout };
+  for (const [c, v] of Object.entries(layout)) if (v === key) delete layout[c];
+  layout[String(cell)] = key;
+  state.doc.layout = layout;
+}
+function remove(cell: number) {
+  const layout = { ...state.doc.layout };
+  delete layout[String(cell)];
+  state.doc.layout = layout;
+}
+function onDragStart(ev: DragEvent, key: InstrumentKey) {
+  ev.dataTransfer?.setData("text/plain", key);
+  if (ev.dataTransfer) ev.dataTransfer.effectAllowed = "move";
+}
+function onDrop(ev: DragEvent, cell: number) {
+  const key = ev.dataTransfer?.getData("text/plain") as InstrumentKey | undefined;
+  if (key && key in INSTRUMENTS) place(cell, key);
+}
+function onCellKey(cell: number) {
+  if (selected.value) {
+    place(cell, selected.value);
+    selected.value = null;
+  } else if (state.doc.layout[String(cell)]) remove(cell);
+}
+
+// top view: +X_F (nose) up, +Y_F left; SVG x to the right = −y_F, SVG y down = −x_F
+const L = computed(() => state.doc.frame.length_mm);
+const W = computed(() => state.doc.frame.width_mm);
+const com = computed(() => loadedFrameCom(state.doc));
+const toSvg = (xF: number, yF: number): [number, number] => [W.value / 2 - yF, L.value / 2 - xF];
+const comSvg = computed(() => toSvg(com.value[0], com.value[1]));
+const placedCount = computed(() => new Set(Object.values(state.doc.layout)).size);
+</script>
+
+<template>
+  <div class="instruments">
+    <div class="palette" role="listbox" :aria-label="$t('instruments.palette')">
+      <p class="muted">{{ $t("instruments.palette") }}</p>
+      <button
+        v-for="k in INSTRUMENT_KEYS"
+        :key="k"
+        type="button"
+        class="instrument"
+        :class="{ selected: selected === k, placed: placedCell(k) }"
+        draggable="true"
+        role="option"
+        :aria-selected="selected === k"
+        :data-testid="`instrument-${k}`"
+        @dragstart="onDragStart($event, k)"
+        @click="selected = selected === k ? null : k"
+      >
+        <span class="icon">{{ INSTRUMENTS[k].icon }}</span> {{ name(k) }} · {{ INSTRUMENTS[k].mass_kg }} kg
+        <small v-if="placedCell(k)"> → {{ $t("instruments.cell", { n: placedCell(k) }) }}</small>
+      </button>
+      <p v-if="selected" class="hint" data-testid="instrument-selected">{{ $t("instruments.selected", { name: name(selected) }) }}</p>
+      <p data-testid="placed-count">{{ $t("instruments.placed", { n: placedCount }) }}</p>
+      <button type="button" data-testid="btn-clear-layout" @click="state.doc.layout = {}">{{ $t("instruments.clear") }}</button>
+    </div>
+    <div class="board">
+      <p class="muted">{{ $t("instruments.grid") }}</p>
+      <div class="grid-wrap" :style="{ aspectRatio: `${W} / ${L}` }">
+        <div class="grid3">
+          <div
+            v-for="c in cells"
+            :key="c"
+            class="cell"
+            tabindex="0"
+            role="button"
+            :class="{ filled: state.doc.layout[String(c)] }"
+            :aria-label="$t('instruments.cell', { n: c }) + ': ' + (state.doc.layout[String(c)] ? name(state.doc.layout[String(c)]) : $t('instruments.empty'))"
+            :data-testid="`cell-${c}`"
+            @dragover.prevent
+            @drop.prevent="onDrop($event, c)"
+            @keydown.enter.prevent="onCellKey(c)"
+            @keydown.space.prevent="onCellKey(c)"
+            @click="selected && onCellKey(c)"
+          >
+            <span class="cell-num">{{ c }}</span>
+            <template v-if="state.doc.layout[String(c)]">
+              <span class="icon">{{ INSTRUMENTS[state.doc.layout[String(c)]].icon }}</span>
+              <span class="cell-name">{{ name(state.doc.layout[String(c)]) }}</span>
+              <button type="button" class="remove" :data-testid="`remove-${c}`" @click.stop="remove(c)">×</button>
+            </template>
+          </div>
+        </div>
+        <svg class="com-layer" :viewBox="`0 0 ${W} ${L}`" preserveAspectRatio="none" aria-hidden="true">
+          <g v-for="c in cells" :key="c">
+            <circle :cx="toSvg(...cellCentre(c, L, W))[0]" :cy="toSvg(...cellCentre(c, L, W))[1]" r="4" fill="#94a3b8" />
+          </g>
+          <circle :cx="W / 2" :cy="L / 2" r="6" fill="none" stroke="#475569" />
+          <g data-testid="com-marker" :data-x="com[0].toFixed(3)" :data-y="com[1].toFixed(3)">
+            <circle :cx="comSvg[0]" :cy="comSvg[1]" r="14" fill="#dc2626" opacity="0.85" />
+            <line :x1="comSvg[0] - 20" :x2="comSvg[0] + 20" :y1="comSvg[1]" :y2="comSvg[1]" stroke="#fff" stroke-width="3" />
+            <line :y1="comSvg[1] - 20" :y2="comSvg[1] + 20" :x1="comSvg[0]" :x2="comSvg[0]" stroke="#fff" stroke-width="3" />
+          </g>
+        </svg>
+      </div>
+      <p data-testid="com-readout">{{ $t("instruments.com") }}: ᶠp_G = ({{ com[0].toFixed(1) }}, {{ com[1].toFixed(1) }}, 0) mm</p>
+    </div>
+  </div>
+</template>

@@ -1,0 +1,8 @@
+import "katex/dist/katex.min.css";
+import { createApp } from "vue";
+import App from "./App.vue";
+import { makeI18n, type Locale } from "./i18n";
+import "./style.css";
+
+const lang = new URLSearchParams(location.search).get("lang");
+createApp(App).use(makeI18n(lang === "en" ? "en" : ("zh-CN" as Locale))).mount("#app");

@@ -1,0 +1,256 @@
+// The shared state of one experiment (plain Vue reactivity): the design being edited, the step
+// state, the attempt, the latest result, the questions and their feedback.
+import { computed, reactive, watch } from "vue";
+import * as API from "../api";
+import { defaultDocument, requestDocument, type InputDocument } from "../model/document";
+import { type ResultDoc } from "../model/result";
+import {
+  advance,
+  afterRun,
+  designChanged,
+  goTo,
+  initialStepState,
+  STEP_IDS,
+  sendBack,
+  stepNumber,
+  type StepId,
+  type StepState,
+} from "../model/steps";
+import { errorsByField, STEP_FIELDS, validateDocument, type FieldError } from "../model/validate";
+
+/** Server-side timeseries decimation the screens need: 80 s at 0.01 s -> 801 samples at stride 10. */
+export const PLOT_STRIDE = 10;
+
+export interface ExperimentState {
+  doc: InputDocument;
+  steps: StepState;
+  student: { name: string; number: string; classCode: string };
+  attempt: API.AttemptInfo | null;
+  result: ResultDoc | null;
+  serverErrors: FieldError[];
+  questions: API.Question[];
+  attemptState: API.AttemptState | null;
+  finished: API.AttemptState | null;
+  busy: boolean;
+  busyLabel: string;
+  error: { message: string; message_en: string } | null;
+  shareCode: string | null;
+}
+
+export const state = reactive<ExperimentState>({
+  doc: defaultDocument(),
+  steps: initialStepState(),
+  student: { name: "", number: "", classCode: "" },
+  attempt: null,
+  result: null,
+  serverErrors: [],
+  questions: [],
+  attemptState: null,
+  finished: null,
+  busy: false,
+  busyLabel: "",
+  error: null,
+  shareCode: null,
+});
+
+/** Live errors of the design, and the server's by field (both shown next to the field). */
+export const liveErrors = computed(() => validateDocument(state.doc));
+export const errorMap = computed(() => errorsByField([...liveErrors.value, ...state.serverErrors]));
+
+export function stepErrors(step: StepId): FieldError[] {
+  const owns = STEP_FIELDS[step];
+  return owns ? [...liveErrors.value, ...state.serverErrors].filter((e) => owns(e.field)) : [];
+}
+
+// Any design change invalidates the result and the server's errors.
+let lastDoc = JSON.stringify(state.doc);
+watch(
+  () => state.doc,
+  (doc) => {
+    const now = JSON.stringify(doc);
+    if (now === lastDoc) return;
+    lastDoc = now;
+    state.serverErrors = [];
+    if (state.result) {
+      state.result = null;
+      state.steps = designChanged(state.steps);
+    }
+  },
+  { deep: true },
+);
+
+/** Run `fn` showing the progress overlay if it takes longer than half a second. */
+export async function withBusy<T>(label: string, fn: () => Promise<T>): Promise<T | undefined> {
+  const timer = setTimeout(() => {
+    state.busy = true;
+    state.busyLabel = label;
+  }, 500);
+  state.error = null;
+  try {
+    return await fn();
+  } catch (e) {
+    if (e instanceof API.ApiError) state.error = { message: e.message, message_en: e.message_en };
+    else state.error = { message: `无法连接服务器：${String(e)}`, message_en: `Cannot reach the server: ${String(e)}` };
+    return undefined;
+  } finally {
+    clearTimeout(timer);
+    state.busy = false;
+  }
+}
+
+/** The inputs each step saves on the server (the design keys it owns). */
+export function stepInputs(step: StepId): Record<string, unknown> {
+  const d = state.doc;
+  switch (step) {
+    case "intro":
+      return { student_name: state.student.name, student_number: state.student.number };
+    case "environment":
+      return { slope_deg: d.slope_deg, gravity: requestDocument(d, 1).gravity };
+    case "frame":
+      return { frame: d.frame };
+    case "instruments":
+      return { layout: d.layout };
+    case "legs":
+      return { legs: d.legs };
+    case "gait":
+      return { swing_trajectory: d.swing_trajectory, gait: d.gait, dt_s: d.dt_s, s_ref: d.s_ref };
+    default:
+      return {};
+  }
+}
+
+async function ensureAttempt(): Promise<void> {
+  if (state.attempt || !state.student.name.trim() || !state.student.number.trim()) return;
+  const a = await API.createAttempt({
+    student_name: state.student.name.trim(),
+    student_number: state.student.number.trim(),
+    class_code: state.student.classCode.trim() || null,
+  });
+  state.attempt = { id: a.id, token: a.token };
+  state.attemptState = a.state;
+  applyTeacherSettings(a.state.teacher_settings as Record<string, unknown>);
+}
+
+/** A class's teacher settings replace the gait, Δt and s_ref of the design (read-only for students). */
+function applyTeacherSettings(ts: Record<string, unknown> | undefined): void {
+  if (!ts) return;
+  if (ts.gait && typeof ts.gait === "object") Object.assign(state.doc.gait, ts.gait);
+  if (typeof ts.dt_s === "number") state.doc.dt_s = ts.dt_s;
+  if (typeof ts.s_ref === "number") state.doc.s_ref = ts.s_ref;
+}
+
+/** Record on the server that a step was opened (its start time); best effort. */
+export async function markOpened(step: StepId): Promise<void> {
+  if (!state.attempt) return;
+  try {
+    await API.openStep(state.attempt, stepNumber(step));
+  } catch {
+    /* an attempt that cannot open this step yet is refused by the server; the UI already blocks it */
+  }
+}
+
+/** Save the current step on the server (when in an attempt) and move on. */
+export async function saveAndNext(): Promise<void> {
+  const step = state.steps.current;
+  if (stepErrors(step).length) return;
+  const ok = await withBusy("save", async () => {
+    if (step === "intro") await ensureAttempt();
+    if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step));
+    if (step === "gait") return runSimulation();
+    return true;
+  });
+  if (!ok) return;
+  if (step === "gait") {
+    if (state.result?.status === "completed") state.steps = advance(afterRun(state.steps, "completed"));
+    else if (state.result) state.steps = afterRun({ ...state.steps, done: [...state.steps.done, "gait"] }, state.result.status);
+    return;
+  }
+  state.steps = advance(state.steps);
+}
+
+/**
+ * Simulate the current design: as a run of the attempt (POST /api/attempts/{id}/runs, recorded
+ * and graded), or with POST /api/simulations when no attempt was started.
+ */
+export async function runSimulation(): Promise<boolean> {
+  const out = state.attempt
+    ? await API.runAttempt(state.attempt, PLOT_STRIDE)
+    : await API.simulate(requestDocument(state.doc, PLOT_STRIDE));
+  if ("errors" in out) {
+    state.serverErrors = out.errors;
+    const first = out.errors.map((e) => Object.entries(STEP_FIELDS).find(([, owns]) => owns(e.field))?.[0]).find(Boolean);
+    if (first) state.steps = goTo(state.steps, first as StepId);
+    return false;
+  }
+  state.result = out.result;
+  lastDoc = JSON.stringify(state.doc);
+  if (state.attempt) await refreshQuestions();
+  return true;
+}
+
+export async function refreshQuestions(): Promise<void> {
+  if (!state.attempt) return;
+  state.questions = await API.listQuestions(state.attempt);
+}
+
+export async function submitAnswer(qid: string, answer: number | string): Promise<void> {
+  if (!state.attempt) return;
+  const res = await withBusy("answer", () => API.answerQuestion(state.attempt!, qid, answer));
+  if (!res) return;
+  state.questions = state.questions.map((q) => (q.id === qid ? { ...q, ...res } : q));
+}
+
+/** Quiz points earned so far (from the server's feedback). */
+export const quizPoints = computed(() => state.questions.reduce((s, q) => s + (q.points ?? 0), 0));
+
+export function back(): void {
+  const i = stepNumber(state.steps.current) - 2;
+  if (i >= 0) open(STEP_IDS[i]);
+}
+
+export function open(step: StepId): void {
+  state.steps = goTo(state.steps, step);
+}
+
+/** After a fall or an unreachable plan: back to the step that must change. */
+export function goBackAfterRun(): void {
+  state.steps = sendBack(state.steps);
+  state.result = null;
+}
+
+export async function finish(): Promise<void> {
+  if (!state.attempt) return;
+  const out = await withBusy("finish", async () => {
+    await API.saveStep(state.attempt!, stepNumber("result"), {}, { quiz_points: quizPoints.value });
+    return API.finishAttempt(state.attempt!);
+  });
+  if (out) state.finished = out;
+}
+
+export async function share(): Promise<void> {
+  const out = await withBusy("share", () => API.shareDesign(state.doc));
+  if (out) state.shareCode = out.code;
+}
+
+export async function loadShared(code: string): Promise<boolean> {
+  const out = await withBusy("load", () => API.loadDesign(code.trim()));
+  if (!out) return false;
+  state.doc = { ...defaultDocument(), ...out.design, timeseries_stride: 1 };
+  return true;
+}
+
+export function resetForTests(): void {
+  Object.assign(state, {
+    doc: defaultDocument(),
+    steps: initialStepState(),
+    attempt: null,
+    result: null,
+    serverErrors: [],
+    questions: [],
+    attemptState: null,
+    finished: null,
+    busy: false,
+    error: null,
+    shareCode: null,
+  });
+}

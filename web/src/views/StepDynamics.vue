@@ -1,0 +1,42 @@
+<script setup lang="ts">
+import { computed } from "vue";
+import KatexFormula from "../components/common/KatexFormula.vue";
+import QuestionList from "../components/common/QuestionList.vue";
+import { JACOBIAN_LATEX, LAGRANGE_LATEX } from "../model/formulas";
+import { state } from "../stores/experiment";
+
+const ext = computed(() => (state.result?.extensions.summary ?? {}) as Record<string, unknown>);
+const textbook = computed(() => state.result?.summary.peak_abs_joint_torque_Nm ?? null);
+const actuator = computed(() => (ext.value.peak_abs_actuator_torque_Nm as number[][] | null) ?? null);
+const f = (v: unknown, d = 3) => (typeof v === "number" ? v.toFixed(d) : "—");
+</script>
+
+<template>
+  <section class="step" v-if="state.result">
+    <KatexFormula :tex="LAGRANGE_LATEX" />
+    <KatexFormula :tex="JACOBIAN_LATEX" />
+    <table data-testid="torque-table">
+      <thead>
+        <tr><th></th><th v-for="i in 4" :key="i" colspan="2">{{ i }}</th></tr>
+        <tr><th></th><template v-for="i in 4" :key="i"><th>{{ $t("dyn.hip") }}</th><th>{{ $t("dyn.knee") }}</th></template></tr>
+      </thead>
+      <tbody>
+        <tr>
+          <th>{{ $t("dyn.textbook") }} [N·m]</th>
+          <template v-for="i in 4" :key="i"><td>{{ f(textbook?.[i - 1]?.[0]) }}</td><td>{{ f(textbook?.[i - 1]?.[1]) }}</td></template>
+        </tr>
+        <tr>
+          <th>{{ $t("dyn.consistent") }} [N·m]</th>
+          <template v-for="i in 4" :key="i"><td>{{ f(actuator?.[i - 1]?.[0]) }}</td><td>{{ f(actuator?.[i - 1]?.[1]) }}</td></template>
+        </tr>
+      </tbody>
+    </table>
+    <h3>{{ $t("dyn.slip") }}</h3>
+    <p data-testid="slip-verdict">
+      <template v-if="ext.slip_any">{{ $t("dyn.slipYes", { req: f(ext.mu_required_max), mu: state.doc.gait.mu, t: f(ext.first_slip_t_s, 2) }) }}</template>
+      <template v-else>{{ $t("dyn.slipNo", { req: f(ext.mu_required_max), mu: state.doc.gait.mu }) }}</template>
+    </p>
+    <p class="muted">{{ $t("dyn.slipWhy") }}</p>
+    <QuestionList step="dynamics" />
+  </section>
+</template>

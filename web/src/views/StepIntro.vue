@@ -1,0 +1,45 @@
+<script setup lang="ts">
+import { ref } from "vue";
+import { loadShared, state } from "../stores/experiment";
+
+const code = ref(new URLSearchParams(location.search).get("design") ?? "");
+const loaded = ref("");
+async function load() {
+  if (await loadShared(code.value)) loaded.value = code.value;
+}
+if (code.value) void load();
+</script>
+
+<template>
+  <section class="step">
+    <p>{{ $t("intro.mission") }}</p>
+    <p>{{ $t("intro.robot") }}</p>
+    <p>{{ $t("intro.legs") }}</p>
+    <svg viewBox="0 0 320 200" width="320" class="robot-top" role="img" aria-label="robot">
+      <rect x="110" y="40" width="100" height="120" fill="#cbd5e1" stroke="#334155" />
+      <text x="160" y="30" text-anchor="middle" font-size="12">+X_F ↑</text>
+      <g font-size="12" fill="#0f172a">
+        <circle cx="110" cy="50" r="8" fill="#2563eb" /><text x="80" y="54">1 FL</text>
+        <circle cx="110" cy="150" r="8" fill="#16a34a" /><text x="80" y="154">2 BL</text>
+        <circle cx="210" cy="50" r="8" fill="#ea580c" /><text x="222" y="54">3 FR</text>
+        <circle cx="210" cy="150" r="8" fill="#9333ea" /><text x="222" y="154">4 BR</text>
+      </g>
+    </svg>
+    <p>{{ $t("intro.gait") }}</p>
+    <div class="gait-diagram" data-testid="gait-diagram">
+      <span v-for="p in ['SU1', 'BL', 'SU2', 'BR', 'SU3', 'FL', 'SU4', 'FR']" :key="p" :class="p.startsWith('SU') ? 'su' : 'sw'">{{ p }}</span>
+    </div>
+    <p>{{ $t("intro.order") }}</p>
+    <p>{{ $t("intro.lowg") }}</p>
+    <div class="form-grid">
+      <label>{{ $t("intro.name") }} <input v-model="state.student.name" data-testid="field-student-name" /></label>
+      <label>{{ $t("intro.studentNumber") }} <input v-model="state.student.number" data-testid="field-student-number" /></label>
+      <label>{{ $t("intro.classCode") }} <input v-model="state.student.classCode" data-testid="field-class-code" /></label>
+    </div>
+    <div class="row">
+      <label>{{ $t("intro.loadCode") }} <input v-model="code" data-testid="field-share-code" /></label>
+      <button type="button" data-testid="btn-load-design" @click="load">{{ $t("intro.load") }}</button>
+      <span v-if="loaded" data-testid="design-loaded">{{ $t("intro.loaded", { code: loaded }) }}</span>
+    </div>
+  </section>
+</template>

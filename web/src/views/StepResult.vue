@@ -1,0 +1,48 @@
+<script setup lang="ts">
+import { computed } from "vue";
+import KatexFormula from "../components/common/KatexFormula.vue";
+import RunOutcome from "../components/common/RunOutcome.vue";
+import RichText from "../components/common/RichText.vue";
+import WalkSlot from "../components/common/WalkSlot.vue";
+import CompareGravity from "../components/steps/CompareGravity.vue";
+import SharePanel from "../components/steps/SharePanel.vue";
+import { useI18n } from "vue-i18n";
+import { finish, quizPoints, state } from "../stores/experiment";
+
+const { locale } = useI18n();
+const r = computed(() => state.result);
+const fallTime = computed(() => r.value?.summary.first_exit?.t_s ?? r.value?.summary.unreachable?.t_s);
+const stab = computed(() => (r.value?.status === "completed" ? r.value.summary.score.stability_points_rounded : 0));
+const total = computed(() => state.finished?.grade ?? null);
+</script>
+
+<template>
+  <section class="step" v-if="r">
+    <p>{{ $t("result.status") }}: <b data-testid="run-status">{{ r.status }}</b></p>
+    <template v-if="r.status !== 'completed'">
+      <RunOutcome :result="r" />
+      <h3>{{ $t("result.atInstant") }}</h3>
+      <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" />
+    </template>
+    <template v-else>
+      <table class="grade" data-testid="grade-table">
+        <tr><th>{{ $t("result.quiz") }}</th><td data-testid="quiz-points">{{ state.finished?.quiz_points ?? quizPoints }} / 60</td></tr>
+        <tr><th>{{ $t("result.stability") }}</th><td data-testid="stability-points">{{ state.finished?.stability_points ?? stab }} / 40</td></tr>
+        <tr v-if="total !== null"><th>{{ $t("result.grade") }}</th><td data-testid="grade-total"><b>{{ total }}</b> / 100</td></tr>
+      </table>
+      <button v-if="state.attempt && !state.finished" type="button" class="primary" data-testid="btn-finish" @click="finish">{{ $t("result.finish") }}</button>
+      <p v-if="state.finished" data-testid="finished">{{ $t("result.finished") }}</p>
+    </template>
+    <h3>{{ $t("report.answers") }}</h3>
+    <table data-testid="answers-table">
+      <tr v-for="(q, i) in state.questions" :key="q.id">
+        <td>{{ i + 1 }}</td>
+        <td><RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /></td>
+        <td>{{ q.submitted ? `${q.points ?? 0} / 5` : "—" }}</td>
+        <td><KatexFormula v-if="q.submitted && q.reference?.formula" :tex="String(q.reference.formula)" :display="false" /></td>
+      </tr>
+    </table>
+    <CompareGravity />
+    <SharePanel />
+  </section>
+</template>
