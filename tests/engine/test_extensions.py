@@ -174,7 +174,7 @@ def test_e1_feasible_iff_mu_and_inside(theta, mu, lateral, monkeypatch):
     # lateral required force (not in the gait) the lateral faces add |y·F| <= mu n·F.
     calls = []
     real = ext.solve_friction_qp
-    monkeypatch.setattr(ext, "solve_friction_qp", lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(ext, "solve_friction_qp", lambda *a, **k: calls.append(len(a[0])) or real(*a, **k))
     feet, p_c, p_dd, swing = _mixed_samples(theta, mu, lateral)
     M, g = 60.0, 1.62
     out, *_ = run(feet, p_c, p_dd, swing, theta=theta, mu=mu, M=M, g=g)
@@ -200,7 +200,7 @@ def test_e1_feasible_iff_mu_and_inside(theta, mu, lateral, monkeypatch):
     assert checked > 100
     assert 0 < ts["qp_feasible"].sum() < feet.shape[0] or mu == 0.1
     if theta == math.radians(10) and mu == 0.19:
-        assert calls, "this case must exercise the QP solver"
+        assert sum(calls) > 0, "this case must exercise the QP solver"
 
 
 def _slsqp(A, b, G, scale):
@@ -218,7 +218,7 @@ def test_e1_qp_with_active_friction_matches_slsqp_and_kkt(monkeypatch):
     theta, mu = math.radians(10), 0.19
     calls = []
     real = ext.solve_friction_qp
-    monkeypatch.setattr(ext, "solve_friction_qp", lambda *a, **k: calls.append(1) or real(*a, **k))
+    monkeypatch.setattr(ext, "solve_friction_qp", lambda *a, **k: calls.append(len(a[0])) or real(*a, **k))
     n = 60
     feet, p_c, p_dd = stance(n, theta, xspread=0.15, acc=0.02)
     swing = RNG.integers(0, 5, n)
@@ -226,7 +226,7 @@ def test_e1_qp_with_active_friction_matches_slsqp_and_kkt(monkeypatch):
     out, *_ = run(feet, p_c, p_dd, swing, theta=theta, mu=mu, M=M, g=g)
     ts = out["timeseries"]
     F_req = M * (p_dd + [0, 0, g])
-    assert len(calls) >= 10
+    assert sum(calls) >= 10
     qp_samples = 0
     for j in np.flatnonzero(ts["qp_feasible"]):
         legs, A, b = equality_system(feet[j], swing[j], p_c[j], F_req[j])
@@ -416,8 +416,11 @@ def test_extensions_batched_equals_scalar():
                              np.full(1, theta), f_B[sl], jt[sl], M_tot=72.453, m1=M1, m2=M2, L1=L1, L2=L2,
                              g=1.62, mu=0.19, theta=theta)["timeseries"]
         for k, v in out["timeseries"].items():
+            # QP forces (and the E4 torques built on them) agree to the solver tolerance, 1e-6 N
+            # (SPEC §5.1): a block of samples and a single sample stop at different iterates.
+            qp = k in ("qp_contact_force_B_N", "actuator_torque_Nm") and out["timeseries"]["qp_feasible"][j]
             np.testing.assert_allclose(np.asarray(one[k], float), np.asarray(v[sl], float),
-                                       rtol=1e-12, atol=1e-9, err_msg=k)
+                                       rtol=0 if qp else 1e-12, atol=1e-6 if qp else 1e-9, err_msg=k)
 
 
 def test_shape_error():

@@ -189,16 +189,20 @@ def _pyramid_ok(f_B: np.ndarray, active: np.ndarray, theta: float, mu: float) ->
 
 
 def solve_friction_qp(A_eq, b_eq, active, theta, mu, scale) -> tuple[np.ndarray, str]:
-    """One E1 QP, ``min ½ Σ‖f_i‖²`` s.t. balance and friction pyramids, by Clarabel (SPEC §5.1).
+    """E1 QPs ``min ½ Σ‖f_i‖²`` s.t. balance and friction pyramids, by Clarabel (SPEC §5.1).
+
+    K independent samples are solved as one block-diagonal problem: the objective and the
+    constraints separate by sample, so its optimum is the stack of the K optima.
 
     Parameters
     ----------
-    A_eq : ndarray, shape (6, 12)
-        Equalities over the four legs.
-    b_eq : ndarray, shape (6,)
-        Right-hand side [N, N·m].
-    active : ndarray, shape (4,) bool
-        Support legs (the others get zero force).
+    A_eq : ndarray, shape (K, 6, 12)
+        Equalities over the four legs (inactive legs' columns zero).
+    b_eq : ndarray, shape (K, 6)
+        Right-hand sides [N, N·m].
+    active : ndarray, shape (K, 4) bool
+        Support legs. An inactive leg keeps its pyramid rows, which with zero normal force
+        admit only ``f = 0``.
     theta, mu : float
         Slope angle [rad], friction coefficient [-].
     scale : float
@@ -206,34 +210,76 @@ def solve_friction_qp(A_eq, b_eq, active, theta, mu, scale) -> tuple[np.ndarray,
 
     Returns
     -------
-    f : ndarray, shape (4, 3)
+    f : ndarray, shape (K, 4, 3)
         Optimal forces [N] (zeros for inactive legs).
     status : str
-        Clarabel's status.
+        Clarabel's status of the block problem.
     """
     import clarabel
     from scipy import sparse
 
-    legs = np.flatnonzero(active)
-    cols = (3 * legs[:, None] + np.arange(3)).ravel()
-    m = legs.size
-    A = A_eq[:, cols]
-    G = np.kron(np.eye(m), pyramid_inequalities(theta, mu))               # (5m, 3m)
-    P = sparse.identity(3 * m, format="csc")
-    q = np.zeros(3 * m)
-    Acon = sparse.csc_matrix(np.vstack([A, G]))
-    bcon = np.concatenate([b_eq / scale, np.zeros(5 * m)])
+    A_eq = np.asarray(A_eq, dtype=float)
+    K = A_eq.shape[0]
+    nv = 12 * K
+    # equality rows 0..6K-1, sample k in rows 6k.., columns 12k..
+    k, r, c = np.meshgrid(np.arange(K), np.arange(6), np.arange(12), indexing="ij")
+    vals_eq = A_eq.ravel()
+    rows_eq = (6 * k + r).ravel()
+    cols_eq = (12 * k + c).ravel()
+    # pyramid rows 6K + 20k + 5i + face, columns 12k + 3i + component
+    G1 = pyramid_inequalities(theta, mu)                                   # (5, 3)
+    k, i, fc, comp = np.meshgrid(np.arange(K), np.arange(4), np.arange(5), np.arange(3), indexing="ij")
+    vals_in = np.broadcast_to(G1[None, None], (K, 4, 5, 3)).ravel()
+    rows_in = (6 * K + 20 * k + 5 * i + fc).ravel()
+    cols_in = (12 * k + 3 * i + comp).ravel()
+    keep_eq = vals_eq != 0.0
+    Acon = sparse.csc_matrix((np.concatenate([vals_eq[keep_eq], vals_in]),
+                              (np.concatenate([rows_eq[keep_eq], rows_in]),
+                               np.concatenate([cols_eq[keep_eq], cols_in]))), shape=(26 * K, nv))
+    bcon = np.concatenate([np.asarray(b_eq, dtype=float).ravel() / scale, np.zeros(20 * K)])
+    P = sparse.identity(nv, format="csc")
     settings = clarabel.DefaultSettings()
     settings.verbose = False
     settings.tol_gap_abs = settings.tol_gap_rel = 1e-12
     settings.tol_feas = 1e-12
     settings.tol_ktratio = 1e-10
-    solver = clarabel.DefaultSolver(P, q, Acon, bcon,
-                                    [clarabel.ZeroConeT(6), clarabel.NonnegativeConeT(5 * m)], settings)
+    solver = clarabel.DefaultSolver(P, np.zeros(nv), Acon, bcon,
+                                    [clarabel.ZeroConeT(6 * K), clarabel.NonnegativeConeT(20 * K)],
+                                    settings)
     sol = solver.solve()
-    f = np.zeros(12)
-    f[cols] = np.asarray(sol.x) * scale
-    return f.reshape(4, 3), str(sol.status)
+    f = np.asarray(sol.x, dtype=float).reshape(K, 4, 3) * scale
+    f[~np.asarray(active, dtype=bool)] = 0.0
+    return f, str(sol.status)
+
+
+_QP_BLOCK = 64    # samples per block-diagonal solve (a failed block is retried one by one)
+
+
+def _solve_qps(A_eq, b_eq, active, theta, mu, scale) -> tuple[np.ndarray, np.ndarray]:
+    """Solve the E1 QPs of K samples in blocks; a failed block is retried sample by sample.
+
+    Returns the forces (K, 4, 3) [N] and a bool (K,) mask of the samples solved (status Solved or
+    AlmostSolved and equality residual below ``1e-6 scale``).
+    """
+    K = A_eq.shape[0]
+    f = np.zeros((K, 4, 3))
+    ok = np.zeros(K, dtype=bool)
+
+    def attempt(idx):
+        fb, status = solve_friction_qp(A_eq[idx], b_eq[idx], active[idx], theta, mu, scale)
+        resid = np.abs(np.einsum("kij,kj->ki", A_eq[idx], fb.reshape(-1, 12)) - b_eq[idx]).max(axis=1)
+        good = (status in ("Solved", "AlmostSolved")) & (resid < 1e-6 * scale)
+        return fb, good
+
+    for start in range(0, K, _QP_BLOCK):
+        idx = np.arange(start, min(start + _QP_BLOCK, K))
+        fb, good = attempt(idx)
+        if not good.all() and idx.size > 1:
+            for j in idx:                                   # isolate the sample(s) at fault
+                fj, gj = attempt(np.array([j]))
+                fb[j - start], good[j - start] = fj[0], gj[0]
+        f[idx], ok[idx] = fb, good
+    return f, ok
 
 
 def _nan_where(a: np.ndarray, mask: np.ndarray) -> np.ndarray:
@@ -339,17 +385,14 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
     # objective, fewer constraints). Where it also satisfies every pyramid inequality it is
     # feasible for the QP and no feasible point can do better, so it IS the (unique) QP optimum.
     need_qp = feasible & ~_pyramid_ok(f_qp, active, theta, mu)
-    scale = M_tot * g
-    for j in np.flatnonzero(need_qp):
-        f_j, status = solve_friction_qp(A_eq[j], b_eq[j], active[j], theta, mu, scale)
-        resid = np.abs(A_eq[j] @ f_j.ravel() - b_eq[j]).max()
-        if status in ("Solved", "AlmostSolved") and resid < 1e-6 * scale:
-            f_qp[j] = f_j
-        else:
-            # Only reachable on the boundary of the feasible set (mu_req = mu or the slope ZMP on
-            # an edge, to round-off), where the solver cannot certify feasibility: report the
-            # sample as infeasible with the minimum-norm fallback rather than fail the run.
-            feasible[j] = False
+    js = np.flatnonzero(need_qp)
+    if js.size:
+        f_sol, solved = _solve_qps(A_eq[js], b_eq[js], active[js], theta, mu, M_tot * g)
+        f_qp[js[solved]] = f_sol[solved]
+        # A failure is only reachable on the boundary of the feasible set (mu_req = mu or the
+        # slope ZMP on an edge, to round-off), where the solver cannot certify feasibility:
+        # report such a sample as infeasible with the minimum-norm fallback, not fail the run.
+        feasible[js[~solved]] = False
     f_qp[is_swing] = 0.0
     _, _, nrm = _slope_axes(theta)
     f_n = f_qp @ nrm                                                        # (n, 4)
