@@ -89,6 +89,7 @@ describe('time plots', () => {
     expect(opt.xAxis.max).toBeCloseTo(80, 9)
     for (const s of data) expect(s.data).toHaveLength(doc2.timeseries.t_s.length)
     expect(byName(opt, 'α1').data[0]).toEqual([0, 45])
+    expect(opt.legend.data).toEqual(['α1', 'α2', 'α3', 'α4', 'β1', 'β2', 'β3', 'β4']) // not the cursor
     expect(byName(opt, 'β3').data[0]).toEqual([0, -90])
   })
 

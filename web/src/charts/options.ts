@@ -138,14 +138,25 @@ function timeBase(doc: ResultDocument, names: ChartNames, yName: string, t0: num
   const T = doc.summary.stages.length ? doc.summary.stages[doc.summary.stages.length - 1].t_end_s : doc.timeseries.t_s.at(-1)
   return {
     animation: false,
-    grid: { left: 56, right: 16, top: 34, bottom: 36 },
+    grid: { left: 56, right: 16, top: 30, bottom: 36 },
     tooltip: { trigger: 'axis', axisPointer: { type: 'line' }, valueFormatter: (v: unknown) => (typeof v === 'number' ? v.toFixed(2) : String(v)) },
     axisPointer: { link: [{ xAxisIndex: 'all' }] },
-    legend: { type: 'scroll', top: 4, textStyle: { fontSize: 11 } },
+    legend: { type: 'scroll', top: 2, left: 56, right: 8, itemWidth: 16, itemHeight: 8, textStyle: { fontSize: 11 } },
     xAxis: { type: 'value', name: axisName(names.time, UNITS.s), nameLocation: 'middle', nameGap: 22, min: 0, max: T },
-    yAxis: { type: 'value', name: yName, nameTextStyle: { align: 'left' }, scale: true },
+    yAxis: { type: 'value', name: yName, nameLocation: 'middle', nameGap: 38, nameRotate: 90, scale: true },
     series: [cursorSeries(t0)],
   }
+}
+
+/** Legend entries: every named data series once, not the cursor. */
+function legendData(series: Opt[]): string[] {
+  return [...new Set(series.filter((s) => s.id !== CURSOR_ID).map((s) => s.name as string))]
+}
+
+/** Set the legend of a time plot to its data series. */
+function withLegend(opt: Opt): Opt {
+  ;(opt.legend as Opt).data = legendData(opt.series as Opt[])
+  return opt
 }
 
 function pairs(t: number[], v: (number | null | undefined)[]): (number | null)[][] {
@@ -179,7 +190,7 @@ export function jointAnglesOption(doc: ResultDocument, t0 = 0, names: ChartNames
     series.push(lineSeries(`β${leg}`, pairs(ts.t_s, ts.beta_deg.map((b) => b[leg - 1])), LEG_COLORS[leg - 1], true))
   }
   ;(series[1] as Opt).markArea = bandsMarkArea(doc, false)
-  return opt
+  return withLegend(opt)
 }
 
 /**
@@ -217,7 +228,7 @@ export function marginOption(doc: ResultDocument, t0 = 0, names: ChartNames = DE
     means.push([b.start, b.meanMargin], [b.end, b.meanMargin], [b.end, null])
   }
   series.push({ ...lineSeries(names.meanMargin, means, '#555555', true), sampling: undefined })
-  return opt
+  return withLegend(opt)
 }
 
 /**
@@ -236,7 +247,7 @@ export function torquesOption(doc: ResultDocument, t0 = 0, names: ChartNames = D
     series.push(lineSeries(`${names.knee} ${leg}`, pairs(ts.t_s, tau.map((x) => x[leg - 1][1])), LEG_COLORS[leg - 1], true))
   }
   if (series.length > 1) (series[1] as Opt).markArea = bandsMarkArea(doc, false)
-  return opt
+  return withLegend(opt)
 }
 
 /**
@@ -255,7 +266,7 @@ export function contactForcesOption(doc: ResultDocument, t0 = 0, names: ChartNam
     series.push(lineSeries(`f${leg},x`, pairs(ts.t_s, f.map((x) => x[leg - 1][0])), LEG_COLORS[leg - 1], true))
   }
   if (series.length > 1) (series[1] as Opt).markArea = bandsMarkArea(doc, false)
-  return opt
+  return withLegend(opt)
 }
 
 /** Closed ring [x, y] of the support polygon at series index i (SPEC §3.5), in mm. */
@@ -313,11 +324,11 @@ export function zmpOption(doc: ResultDocument, i = 0, names: ChartNames = DEFAUL
   }
   return {
     animation: false,
-    grid: { left: 56, right: 16, top: 34, bottom: 40 },
+    grid: { left: 56, right: 16, top: 30, bottom: 40 },
     tooltip: { trigger: 'item' },
-    legend: { type: 'scroll', top: 4, textStyle: { fontSize: 11 } },
+    legend: { type: 'scroll', top: 2, left: 56, right: 8, itemWidth: 16, itemHeight: 8, textStyle: { fontSize: 11 }, data: legendData(series) },
     xAxis: { type: 'value', name: axisName(names.x, UNITS.mm), nameLocation: 'middle', nameGap: 24, min: Math.floor((xmin - pad) / 50) * 50, max: Math.ceil((xmax + pad) / 50) * 50 },
-    yAxis: { type: 'value', name: axisName(names.y, UNITS.mm), min: -Math.ceil((ymax + pad) / 50) * 50, max: Math.ceil((ymax + pad) / 50) * 50 },
+    yAxis: { type: 'value', name: axisName(names.y, UNITS.mm), nameLocation: 'middle', nameGap: 38, nameRotate: 90, min: -Math.ceil((ymax + pad) / 50) * 50, max: Math.ceil((ymax + pad) / 50) * 50 },
     series,
   }
 }

@@ -37,6 +37,8 @@ export interface RobotSceneOptions {
   maxPixelRatio?: number
   /** Background colour (default light grey-blue). */
   background?: string
+  /** Camera distance in robot sizes (l + L1 + L2) (default 1.1). */
+  cameraDistance?: number
 }
 
 /** A renderable 3D view of one result document. */
@@ -48,6 +50,7 @@ export class RobotScene {
   readonly controls: OrbitControls
   readonly rig: RobotRig
   follow: boolean
+  cameraDistance: number
 
   private readonly labelHost: HTMLElement
   private readonly lastTarget = new Vector3()
@@ -58,6 +61,7 @@ export class RobotScene {
     const { canvas, labelHost } = options
     this.labelHost = labelHost
     this.follow = options.follow ?? true
+    this.cameraDistance = options.cameraDistance ?? 1.1
     this.renderer = new WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' })
     this.renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, options.maxPixelRatio ?? 2))
     this.scene.background = new Color(options.background ?? '#eef2f6')
@@ -95,17 +99,16 @@ export class RobotScene {
   }
 
   /**
-   * Camera from the robot's front-left, above, looking at the body centre of the current pose;
-   * far enough to see the whole walk.
+   * Camera from the robot's front-left, above, looking at the body centre of the current pose,
+   * at a distance that frames the robot (its length plus two legs) with some ground around it.
    */
   resetCamera(): void {
-    const { min, max } = this.rig.bounds()
-    const span = Math.max(max.x - min.x, max.z - min.z, 1.2)
-    const target = this.rig.bodyCenter(Math.max(this.rig.index, 0))
+    const target = this.rig.viewTarget(Math.max(this.rig.index, 0))
     this.controls.target.copy(target)
     this.lastTarget.copy(target)
-    // Offset in ΣB: forward-left-up; scaled with the extent of the walk.
-    this.camera.position.copy(target).add(dirToView([0.55, 1.25, 0.6], span * 1.05))
+    const size = this.rig.robotSize()
+    const dir = dirToView([0.5, 1.25, 0.62]).normalize()
+    this.camera.position.copy(target).addScaledVector(dir, size * this.cameraDistance)
     this.camera.lookAt(target)
     this.controls.update()
   }
@@ -114,7 +117,7 @@ export class RobotScene {
   setPose(index: number): void {
     this.rig.setPose(index)
     if (this.follow) {
-      this.rig.bodyCenter(this.rig.index, this.tmp)
+      this.rig.viewTarget(this.rig.index, this.tmp)
       const dx = this.tmp.x - this.lastTarget.x
       const dy = this.tmp.y - this.lastTarget.y
       const dz = this.tmp.z - this.lastTarget.z

@@ -378,6 +378,22 @@ export class RobotRig {
     return { min, max }
   }
 
+  /** A length that frames the robot [m]: the larger of l + L1 + L2 and w + L1 + L2. */
+  robotSize(): number {
+    const { length_mm: l, width_mm: w } = this.design.frame
+    const { L1_mm, L2_mm } = this.design.legs
+    return (Math.max(l, w) + L1_mm + L2_mm) * VIEW_SCALE
+  }
+
+  /**
+   * The camera's point of interest at sample `index` [m]: halfway between O and the ground
+   * vertically below it, so the whole robot (plate and feet) is centred.
+   */
+  viewTarget(index: number, out: Vector3 = new Vector3()): Vector3 {
+    const O = this.doc.timeseries.body_center_mm[clampIndex(index, this.count)]
+    return toView([O[0], O[1], (O[2] + O[0] * this.tanTheta) / 2], out)
+  }
+
   /** View position of the body centre O at sample `index` [m]. */
   bodyCenter(index: number, out: Vector3 = new Vector3()): Vector3 {
     return toView(this.doc.timeseries.body_center_mm[clampIndex(index, this.count)], out)

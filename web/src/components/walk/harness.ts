@@ -1,0 +1,31 @@
+/**
+ * Development harness of the walk panel (served by `vite` at /scene-harness.html, never part of
+ * the build): mounts WalkPanel on a fixture so it can be screenshotted and benchmarked.
+ *
+ * Query: `fixture` (example2 | example1_falls | unreachable), `mode` (walk | pose),
+ * `locale` (zh-CN | en), `t` (highlight time [s]).
+ */
+import { createApp, h } from 'vue'
+import { createI18n } from 'vue-i18n'
+
+import type { ResultDocument } from '../../scene/types'
+import example1 from './__fixtures__/example1_falls.json'
+import example2 from './__fixtures__/example2.json'
+import unreachable from './__fixtures__/unreachable.json'
+import { walkMessages } from './messages'
+import WalkPanel from './WalkPanel.vue'
+
+const fixtures: Record<string, unknown> = { example2, example1_falls: example1, unreachable }
+const q = new URLSearchParams(location.search)
+const doc = (fixtures[q.get('fixture') ?? 'example2'] ?? example2) as ResultDocument
+const mode = q.get('mode') === 'pose' ? 'pose' : 'walk'
+const locale = q.get('locale') === 'en' ? 'en' : 'zh-CN'
+const t = q.get('t')
+
+const i18n = createI18n({ legacy: false, locale, fallbackLocale: 'zh-CN', messages: walkMessages })
+const app = createApp({
+  render: () => h(WalkPanel, { result: doc, design: doc.input, mode, highlightTime: t === null ? undefined : Number(t) }),
+})
+app.use(i18n)
+app.mount('#harness')
+;(window as unknown as { __harnessReady: boolean }).__harnessReady = true
