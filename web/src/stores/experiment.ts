@@ -149,42 +149,75 @@ export async function markOpened(step: StepId): Promise<void> {
   }
 }
 
-/** Save the current step on the server (when in an attempt) and move on. */
+/**
+ * Save the current step on the server (when in an attempt) and move on. Leaving the gait step
+ * simulates the design (POST /api/simulations) for the masses and kinematics screens; leaving the
+ * kinematics step runs it as the attempt's recorded run (POST /api/attempts/{id}/runs), whose
+ * status decides: a fall or an unreachable plan opens the result step with the reason.
+ */
 export async function saveAndNext(): Promise<void> {
   const step = state.steps.current;
   if (stepErrors(step).length) return;
   const ok = await withBusy("save", async () => {
     if (step === "intro") await ensureAttempt();
-    if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step));
-    if (step === "gait") return runSimulation();
+    if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
+    if (step === "gait") return simulatePreview();
+    if (step === "kinematics") return recordRun();
     return true;
   });
   if (!ok) return;
-  if (step === "gait") {
-    if (state.result?.status === "completed") state.steps = advance(afterRun(state.steps, "completed"));
-    else if (state.result) state.steps = afterRun({ ...state.steps, done: [...state.steps.done, "gait"] }, state.result.status);
+  if (step === "gait" && state.result) {
+    state.steps = advance({ ...state.steps, runStatus: state.result.status });
+    return;
+  }
+  if (step === "kinematics" && state.result && state.result.status !== "completed") {
+    state.steps = afterRun({ ...state.steps, done: [...state.steps.done, "kinematics"] }, state.result.status);
     return;
   }
   state.steps = advance(state.steps);
 }
 
-/**
- * Simulate the current design: as a run of the attempt (POST /api/attempts/{id}/runs, recorded
- * and graded), or with POST /api/simulations when no attempt was started.
- */
-export async function runSimulation(): Promise<boolean> {
-  const out = state.attempt
-    ? await API.runAttempt(state.attempt, PLOT_STRIDE)
-    : await API.simulate(requestDocument(state.doc, PLOT_STRIDE));
+/** What a step records as its result (the ilab-x rule: each step's result is recorded). */
+function stepResult(step: StepId): Record<string, unknown> | null {
+  const r = state.result;
+  const answered = state.questions.filter((q) => q.step === step && q.submitted).map((q) => ({ id: q.id, points: q.points }));
+  if (step === "masses" && r) return { masses_kg: r.summary.masses_kg, answered };
+  if (step === "kinematics" && r) return { initial: r.summary.initial.body_center_mm, answered };
+  if (step === "walk" && r) return { status: r.status };
+  if ((step === "stability" || step === "dynamics") && r) return { s_bar: r.summary.s_bar, answered };
+  return null;
+}
+
+function showErrors(errors: FieldError[]): void {
+  state.serverErrors = errors;
+  const first = errors.map((e) => Object.entries(STEP_FIELDS).find(([, owns]) => owns(e.field))?.[0]).find(Boolean);
+  if (first) state.steps = goTo(state.steps, first as StepId);
+}
+
+/** POST /api/simulations for the current design (not recorded). */
+export async function simulatePreview(): Promise<boolean> {
+  const out = await API.simulate(requestDocument(state.doc, PLOT_STRIDE));
   if ("errors" in out) {
-    state.serverErrors = out.errors;
-    const first = out.errors.map((e) => Object.entries(STEP_FIELDS).find(([, owns]) => owns(e.field))?.[0]).find(Boolean);
-    if (first) state.steps = goTo(state.steps, first as StepId);
+    showErrors(out.errors);
     return false;
   }
   state.result = out.result;
   lastDoc = JSON.stringify(state.doc);
   if (state.attempt) await refreshQuestions();
+  return true;
+}
+
+/** The attempt's recorded run of its saved design (without an attempt, the preview stands). */
+export async function recordRun(): Promise<boolean> {
+  if (!state.attempt) return state.result !== null;
+  const out = await API.runAttempt(state.attempt, PLOT_STRIDE);
+  if ("errors" in out) {
+    showErrors(out.errors);
+    return false;
+  }
+  state.result = out.result;
+  lastDoc = JSON.stringify(state.doc);
+  await refreshQuestions();
   return true;
 }
 
