@@ -117,18 +117,6 @@ export default {
     table: "Initial pose values",
     leg: "Leg",
   },
-  walk: {
-    plan: "Plan per stage",
-    stage: "Stage",
-    target: "Body target O_D",
-    step: "Step length S_x",
-    smax: "Max step S_max",
-    incircle: "Incircle radius r",
-    msu: "Mean margin, support",
-    msw: "Mean margin, swing",
-    loading: "Loading the 3D scene…",
-    placeholder: "3D walk view (loading)",
-  },
   stab: {
     sbar: "Relative average stability margin s̄",
     formula: "from your own phase means",

@@ -28,3 +28,14 @@ describe("i18n", () => {
     expect(chinese / Object.keys(z).length).toBeGreaterThan(0.9);
   });
 });
+
+describe("merged messages", () => {
+  it("keeps the app's keys and adds the walk panel's in both languages", async () => {
+    const { messages } = await import("./index");
+    const z = flatten(messages["zh-CN"] as Record<string, unknown>);
+    const e = flatten(messages.en as Record<string, unknown>);
+    expect(z["app.title"]).toBe(flatten(zh)["app.title"]);
+    expect(Object.keys(z).some((k) => k.startsWith("walk."))).toBe(true);
+    expect(Object.keys(z).sort()).toEqual(Object.keys(e).sort());
+  });
+});

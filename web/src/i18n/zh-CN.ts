@@ -117,18 +117,6 @@ export default {
     table: "初始位姿数值",
     leg: "腿",
   },
-  walk: {
-    plan: "各阶段规划",
-    stage: "阶段",
-    target: "机体目标 O_D",
-    step: "步长 S_x",
-    smax: "最大步长 S_max",
-    incircle: "内切圆半径 r",
-    msu: "支撑相平均裕度",
-    msw: "摆动相平均裕度",
-    loading: "正在加载三维场景…",
-    placeholder: "三维行走视图（加载中）",
-  },
   stab: {
     sbar: "相对平均稳定裕度 s̄",
     formula: "用你的各相平均裕度计算",

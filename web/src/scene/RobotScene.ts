@@ -37,6 +37,8 @@ export interface RobotSceneOptions {
   maxPixelRatio?: number
   /** Background colour (default light grey-blue). */
   background?: string
+  /** Multisample anti-aliasing (default false: it triples the cost of software WebGL). */
+  antialias?: boolean
   /** Camera distance in robot sizes (l + L1 + L2) (default 1.1). */
   cameraDistance?: number
 }
@@ -62,7 +64,7 @@ export class RobotScene {
     this.labelHost = labelHost
     this.follow = options.follow ?? true
     this.cameraDistance = options.cameraDistance ?? 1.1
-    this.renderer = new WebGLRenderer({ canvas, antialias: true, powerPreference: 'high-performance' })
+    this.renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? false, powerPreference: 'high-performance' })
     this.renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, options.maxPixelRatio ?? 2))
     this.scene.background = new Color(options.background ?? '#eef2f6')
 

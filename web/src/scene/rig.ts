@@ -23,7 +23,7 @@ import {
   Material,
   Mesh,
   MeshBasicMaterial,
-  MeshStandardMaterial,
+  MeshLambertMaterial,
   Object3D,
   Path,
   RingGeometry,
@@ -101,7 +101,7 @@ interface LegParts {
   alphaLabel: CSS2DObject | null
   betaLabel: CSS2DObject | null
   trail: Line
-  material: MeshStandardMaterial
+  material: MeshLambertMaterial
 }
 
 /**
@@ -187,13 +187,13 @@ export class RobotRig {
     const shape = sectionShape(this.design.legs.section)
     const { L1_mm, L2_mm } = this.design.legs
     for (let leg = 1; leg <= 4; leg++) {
-      const material = new MeshStandardMaterial({ color: LEG_COLORS[leg - 1], roughness: 0.55, metalness: 0.25 })
+      const material = new MeshLambertMaterial({ color: LEG_COLORS[leg - 1] })
       const thigh = new Mesh(linkGeometry(shape, L1_mm), material)
       const shank = new Mesh(linkGeometry(shape, L2_mm), material)
       thigh.name = `thigh-${leg}`
       shank.name = `shank-${leg}`
       const jointGeo = new SphereGeometry(Math.max(shapeWidth(shape) * 0.75, 18) * VIEW_SCALE, 16, 12)
-      const jointMat = new MeshStandardMaterial({ color: COLORS.joint, roughness: 0.4 })
+      const jointMat = new MeshLambertMaterial({ color: COLORS.joint })
       const joints = [0, 1, 2].map((k): Mesh => {
         const m: Mesh = new Mesh(jointGeo, jointMat)
         m.name = `${['hip', 'knee', 'foot'][k]}-${leg}`
@@ -233,7 +233,7 @@ export class RobotRig {
     this.polyLine.name = 'support-polygon-outline'
     this.comMarker = this.groundDisc(new CircleGeometry(22 * VIEW_SCALE, 24), COLORS.com)
     this.comMarker.name = 'com-projection'
-    this.comBall = new Mesh(new SphereGeometry(24 * VIEW_SCALE, 16, 12), new MeshStandardMaterial({ color: COLORS.com }))
+    this.comBall = new Mesh(new SphereGeometry(24 * VIEW_SCALE, 16, 12), new MeshLambertMaterial({ color: COLORS.com }))
     this.comBall.name = 'com'
     this.comDrop = dynamicLine(2, new LineDashedMaterial({ color: COLORS.com, dashSize: 0.02, gapSize: 0.012 }))
     this.zmpMarker = this.groundDisc(new RingGeometry(14 * VIEW_SCALE, 30 * VIEW_SCALE, 24), COLORS.zmp)
@@ -498,7 +498,7 @@ export class RobotRig {
     const tri = [0, 1, 2, 0, 2, 3].flatMap((k) => [c[k].x, c[k].y, c[k].z])
     geo.setAttribute('position', new BufferAttribute(new Float32Array(tri), 3))
     geo.computeVertexNormals()
-    const slope = new Mesh(geo, new MeshStandardMaterial({ color: COLORS.slope, roughness: 0.95, side: DoubleSide }))
+    const slope = new Mesh(geo, new MeshLambertMaterial({ color: COLORS.slope, side: DoubleSide }))
     slope.name = 'slope'
     // Grid lines every 100 mm of x and y, drawn on the slope surface.
     const lines: number[] = []
@@ -521,7 +521,7 @@ export class RobotRig {
     const size = dirToView([l, w, d], VIEW_SCALE)
     const plate = new Mesh(
       new BoxGeometry(Math.abs(size.x), Math.abs(size.y), Math.abs(size.z)),
-      new MeshStandardMaterial({ color: COLORS.plate, roughness: 0.6, metalness: 0.4 }),
+      new MeshLambertMaterial({ color: COLORS.plate }),
     )
     plate.name = 'frame-plate'
     this.body.add(plate)
@@ -546,7 +546,7 @@ export class RobotRig {
       const e = instrumentBlockSize(inst.key, l, w)
       const block = new Mesh(
         new BoxGeometry(e * VIEW_SCALE, e * VIEW_SCALE, e * VIEW_SCALE),
-        new MeshStandardMaterial({ color: INSTRUMENT_COLORS[inst.key] ?? '#888888', roughness: 0.5 }),
+        new MeshLambertMaterial({ color: INSTRUMENT_COLORS[inst.key] ?? '#888888' }),
       )
       block.name = `instrument-${inst.cell}-${inst.key}`
       toView([inst.centerF[0], inst.centerF[1], d / 2 + e / 2], block.position)

@@ -163,6 +163,9 @@ export async function saveAndNext(): Promise<void> {
     if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
     if (step === "gait") return simulatePreview();
     if (step === "kinematics") return recordRun();
+    if (step === "result" && state.attempt && !state.finished) {
+      state.finished = await API.finishAttempt(state.attempt);
+    }
     return true;
   });
   if (!ok) return;

@@ -228,7 +228,7 @@ onBeforeUnmount(() => {
   scene.value = null
 })
 
-defineExpose({ seek, togglePlay, index, time })
+defineExpose({ seek, togglePlay, index, time, scene, plots })
 </script>
 
 <template>

@@ -5,7 +5,7 @@
  * Query: `fixture` (example2 | example1_falls | unreachable), `mode` (walk | pose),
  * `locale` (zh-CN | en), `t` (highlight time [s]).
  */
-import { createApp, h } from 'vue'
+import { createApp, h, ref } from 'vue'
 import { createI18n } from 'vue-i18n'
 
 import type { ResultDocument } from '../../scene/types'
@@ -23,9 +23,12 @@ const locale = q.get('locale') === 'en' ? 'en' : 'zh-CN'
 const t = q.get('t')
 
 const i18n = createI18n({ legacy: false, locale, fallbackLocale: 'zh-CN', messages: walkMessages })
+const panel = ref<unknown>(null)
 const app = createApp({
-  render: () => h(WalkPanel, { result: doc, design: doc.input, mode, highlightTime: t === null ? undefined : Number(t) }),
+  render: () => h(WalkPanel, { ref: panel, result: doc, design: doc.input, mode, highlightTime: t === null ? undefined : Number(t) }),
 })
+// The mounted panel (its exposed seek/togglePlay/scene/plots), for benchmarks and checks.
+;(window as unknown as { __walk: typeof panel }).__walk = panel
 app.use(i18n)
 app.mount('#harness')
 ;(window as unknown as { __harnessReady: boolean }).__harnessReady = true
