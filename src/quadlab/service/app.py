@@ -26,18 +26,42 @@ def resolve_database_url(database_url: str | None = None) -> str:
     return database_url or os.environ.get("DATABASE_URL") or db.DEFAULT_DATABASE_URL
 
 
+_ZH = {
+    "missing": "必须给出",
+    "extra_forbidden": "不接受此字段",
+    "greater_than": "应大于 {gt}",
+    "greater_than_equal": "应不小于 {ge}",
+    "less_than": "应小于 {lt}",
+    "less_than_equal": "应不大于 {le}",
+    "string_too_short": "至少需要 {min_length} 个字符",
+    "string_too_long": "至多 {max_length} 个字符",
+}
+
+
+def _zh(e: dict) -> str:
+    template = _ZH.get(e.get("type", ""))
+    if template is None:
+        return "类型或格式错误"
+    try:
+        return template.format(**(e.get("ctx") or {}))
+    except (KeyError, IndexError):  # pragma: no cover - a ctx without the bound
+        return template
+
+
 def _validation_error(_request: Request, exc: RequestValidationError) -> JSONResponse:
+    """Request-body errors in the API's error shape, in zh-CN and English, with field and bound."""
     errors = []
     for e in exc.errors():
         loc = [str(p) for p in e.get("loc", ()) if p not in ("body", "path", "query", "header")]
         field = ".".join(loc)
         value = e.get("input")
+        missing = e.get("type") == "missing"
         shown = repr(value) if not isinstance(value, dict) else "{…}"
-        errors.append({"code": "E_RANGE" if e.get("type", "").endswith(("_than", "_equal", "too_short", "too_long"))
-                       else "E_TYPE", "field": field,
-                       "message": f"字段 {field or '(请求体)'} = {shown}：{e.get('msg')}（请按 API 文档给出允许的值）。",
-                       "message_en": f"field {field or '(body)'} = {shown}: {e.get('msg')} (see the API documentation "
-                                     f"for the allowed values)."})
+        kind = e.get("type", "")
+        code = "E_RANGE" if kind.startswith(("greater", "less", "string_too")) else "E_TYPE"
+        errors.append({"code": code, "field": field,
+                       "message": f"字段 {field or '(请求体)'} = {'缺失' if missing else shown}：{_zh(e)}。",
+                       "message_en": f"field {field or '(body)'} = {'missing' if missing else shown}: {e.get('msg')}."})
     return JSONResponse({"errors": errors}, status_code=422)
 
 

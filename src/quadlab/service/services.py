@@ -65,7 +65,7 @@ class _ResultCache:
         return result
 
 
-RESULTS = _ResultCache()
+RESULTS = _ResultCache(size=4)
 
 
 def invalid_design(errors: list[dict]) -> ApiError:
