@@ -101,7 +101,7 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
     app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
 
-    root = (static_dir or DEFAULT_STATIC_DIR).resolve()
+    root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
 
     @app.get("/{path:path}", include_in_schema=False)
     def front_end(path: str):
