@@ -4,7 +4,7 @@ import { mkdirSync } from "node:fs";
 import { chromium } from "playwright-core";
 
 const base = process.argv[2] ?? "http://127.0.0.1:8000";
-const out = new URL("../../artifacts/web/", import.meta.url).pathname;
+const out = new URL(`../../artifacts/${process.env.OUT ?? "web"}/`, import.meta.url).pathname;
 mkdirSync(out, { recursive: true });
 const browser = await chromium.launch({
   executablePath: "/usr/bin/chromium",
@@ -40,7 +40,7 @@ for (const [i, pair] of layout.split(",").entries()) {
 }
 await shot("04-instruments");
 await next();
-await page.getByTestId("section-circ_hollow").check();
+await page.getByTestId(`section-${process.env.SECTION ?? "circ_hollow"}`).check();
 await shot("05-legs");
 await next();
 await shot("06-gait");
@@ -50,7 +50,9 @@ await page.waitForTimeout(1500);
 await shot("07-after-run");
 const title = await page.getByTestId("step-title").textContent();
 console.log("after run:", title);
-if (!title.includes("12")) {
+if (title.includes("12")) {
+  await shot("12-result-stopped");
+} else {
   for (const n of ["08-kinematics", "09-walk", "10-stability", "11-dynamics", "12-result", "13-report"]) {
     // answer every question with a number or the first option
     for (let k = 0; k < 12 && (await page.locator('[data-testid^="submit-"]').count()); k++) {
@@ -62,9 +64,30 @@ if (!title.includes("12")) {
       await q.click();
       await page.waitForTimeout(150);
     }
+    if (n === "13-report") {
+      await page.getByTestId("btn-compare").click();
+      await page.waitForSelector('[data-testid="compare-table"]');
+      await page.getByTestId("btn-share").click();
+      await page.waitForSelector('[data-testid="share-code"]');
+      await shot("12-result-compare-share");
+    }
     await next();
     await page.waitForTimeout(2500);
     await shot(n);
+    const t = await page.getByTestId("step-title").textContent();
+    if (t.startsWith("12") && (await page.getByTestId("run-outcome").count())) {
+      await shot("12-result-stopped");
+      await page.locator('[data-testid^="btn-back-"]').click();
+      await page.waitForTimeout(300);
+      await shot("after-back");
+      break;
+    }
+    if (n === "13-report") {
+      const dl = page.waitForEvent("download");
+      await page.getByTestId("btn-pdf").click();
+      const file = await dl;
+      await file.saveAs(`${out}report.pdf`);
+    }
   }
 }
 await browser.close();

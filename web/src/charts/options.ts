@@ -57,6 +57,9 @@ export const ZMP_NOW_ID = 'zmp-now'
 export const COM_NOW_ID = 'com-now'
 export const POLYGON_ID = 'polygon-now'
 
+/** Grid insets [px] of every plot (the walk panel lays its live cursor over the same box). */
+export const GRID = { left: 56, right: 16, top: 30, bottom: 36 } as const
+
 /** Axis name "name [unit]". */
 export function axisName(name: string, unit: string): string {
   return unit ? `${name} [${unit}]` : name
@@ -129,16 +132,21 @@ function cursorMarkLine(t: number): Opt {
   }
 }
 
-/** The merge patch that moves the time cursor of a time plot to t [s]. */
-export function cursorPatch(t: number): Opt {
-  return { series: [{ id: CURSOR_ID, markLine: cursorMarkLine(t) }] }
+/**
+ * The merge patch that moves the time cursor of a time plot to t [s]; `null` removes the line
+ * (while a live overlay stands in for it during playback).
+ */
+export function cursorPatch(t: number | null): Opt {
+  const markLine = cursorMarkLine(t ?? 0)
+  if (t === null) markLine.data = []
+  return { series: [{ id: CURSOR_ID, markLine }] }
 }
 
 function timeBase(doc: ResultDocument, names: ChartNames, yName: string, t0: number): Opt {
   const T = doc.summary.stages.length ? doc.summary.stages[doc.summary.stages.length - 1].t_end_s : doc.timeseries.t_s.at(-1)
   return {
     animation: false,
-    grid: { left: 56, right: 16, top: 30, bottom: 36 },
+    grid: { ...GRID },
     tooltip: { trigger: 'axis', axisPointer: { type: 'line' }, valueFormatter: (v: unknown) => (typeof v === 'number' ? v.toFixed(2) : String(v)) },
     axisPointer: { link: [{ xAxisIndex: 'all' }] },
     legend: { type: 'scroll', top: 2, left: 56, right: 8, itemWidth: 16, itemHeight: 8, textStyle: { fontSize: 11 } },
@@ -324,7 +332,7 @@ export function zmpOption(doc: ResultDocument, i = 0, names: ChartNames = DEFAUL
   }
   return {
     animation: false,
-    grid: { left: 56, right: 16, top: 30, bottom: 40 },
+    grid: { ...GRID, bottom: 40 },
     tooltip: { trigger: 'item' },
     legend: { type: 'scroll', top: 2, left: 56, right: 8, itemWidth: 16, itemHeight: 8, textStyle: { fontSize: 11 }, data: legendData(series) },
     xAxis: { type: 'value', name: axisName(names.x, UNITS.mm), nameLocation: 'middle', nameGap: 24, min: Math.floor((xmin - pad) / 50) * 50, max: Math.ceil((xmax + pad) / 50) * 50 },
@@ -391,4 +399,14 @@ export function plotAvailable(key: PlotKey, doc: ResultDocument): boolean {
 /** The merge patch of plot `key` for series index i. */
 export function plotCursorPatch(key: PlotKey, doc: ResultDocument, i: number): Opt {
   return key === 'zmp' ? zmpCursorPatch(doc, i) : cursorPatch(doc.timeseries.t_s[i] ?? 0)
+}
+
+/** The merge patch of the x–y plot's polygon alone (it changes only when the phase does). */
+export function polygonPatch(doc: ResultDocument, i: number): Opt {
+  return { series: [{ id: POLYGON_ID, data: polygonRing(doc, i) }] }
+}
+
+/** The merge patch that empties the x–y plot's current points (a live overlay stands in). */
+export function zmpPointsHiddenPatch(): Opt {
+  return { series: [{ id: ZMP_NOW_ID, data: [] }, { id: COM_NOW_ID, data: [] }] }
 }

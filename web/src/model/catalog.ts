@@ -11,11 +11,11 @@ export type MaterialKey = keyof typeof MATERIALS;
 export const MATERIAL_KEYS = Object.keys(MATERIALS) as MaterialKey[];
 
 export const INSTRUMENTS = {
-  camera: { id: 1, mass_kg: 3, zh: "摄像头", en: "camera", icon: "📷" },
-  mass_spectrometer: { id: 2, mass_kg: 5, zh: "质谱仪", en: "mass spectrometer", icon: "🔬" },
-  robotic_arm: { id: 3, mass_kg: 20, zh: "机械臂", en: "robotic arm", icon: "🦾" },
-  solar_panel: { id: 4, mass_kg: 12, zh: "太阳能电池板", en: "solar panel", icon: "🔋" },
-  radio_antenna: { id: 5, mass_kg: 15, zh: "无线电天线", en: "radio antenna", icon: "📡" },
+  camera: { id: 1, mass_kg: 3, zh: "摄像头", en: "camera", icon: "CAM", color: "#0ea5e9" },
+  mass_spectrometer: { id: 2, mass_kg: 5, zh: "质谱仪", en: "mass spectrometer", icon: "MS", color: "#a855f7" },
+  robotic_arm: { id: 3, mass_kg: 20, zh: "机械臂", en: "robotic arm", icon: "ARM", color: "#f97316" },
+  solar_panel: { id: 4, mass_kg: 12, zh: "太阳能电池板", en: "solar panel", icon: "SP", color: "#14b8a6" },
+  radio_antenna: { id: 5, mass_kg: 15, zh: "无线电天线", en: "radio antenna", icon: "ANT", color: "#8b5cf6" },
 } as const;
 export type InstrumentKey = keyof typeof INSTRUMENTS;
 export const INSTRUMENT_KEYS = Object.keys(INSTRUMENTS) as InstrumentKey[];

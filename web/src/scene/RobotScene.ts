@@ -54,6 +54,14 @@ export class RobotScene {
   follow: boolean
   cameraDistance: number
 
+  /** Current drawing-buffer pixel ratio (lowered by {@link adapt} on a slow machine). */
+  pixelRatio: number
+  private readonly maxPixelRatio: number
+  private readonly minPixelRatio = 0.5
+  private frameMsAvg = 16.7
+  private framesSinceAdapt = 0
+  private width = 0
+  private height = 0
   private readonly labelHost: HTMLElement
   private readonly lastTarget = new Vector3()
   private readonly tmp = new Vector3()
@@ -65,7 +73,9 @@ export class RobotScene {
     this.follow = options.follow ?? true
     this.cameraDistance = options.cameraDistance ?? 1.1
     this.renderer = new WebGLRenderer({ canvas, antialias: options.antialias ?? false, powerPreference: 'high-performance' })
-    this.renderer.setPixelRatio(Math.min(globalThis.devicePixelRatio || 1, options.maxPixelRatio ?? 2))
+    this.maxPixelRatio = Math.min(globalThis.devicePixelRatio || 1, options.maxPixelRatio ?? 2)
+    this.pixelRatio = this.maxPixelRatio
+    this.renderer.setPixelRatio(this.pixelRatio)
     this.scene.background = new Color(options.background ?? '#eef2f6')
 
     this.labelRenderer = new CSS2DRenderer()
@@ -138,10 +148,33 @@ export class RobotScene {
   /** Resize the drawing buffers to a CSS box of w × h pixels. */
   resize(w: number, h: number): void {
     if (w <= 0 || h <= 0) return
+    this.width = w
+    this.height = h
     this.renderer.setSize(w, h, false)
     this.labelRenderer.setSize(w, h)
     this.camera.aspect = w / h
     this.camera.updateProjectionMatrix()
+  }
+
+  /**
+   * Dynamic resolution: feed the wall time between two animated frames [ms]. Every 30 frames,
+   * if the average frame took longer than 1/35 s the drawing buffer's pixel ratio drops by 20 %
+   * (not below 0.5); if it took less than 1/55 s it rises by 10 % (not above the device's, at
+   * most 2). Software WebGL (no GPU) then stays fluid at the cost of sharpness.
+   */
+  adapt(frameMs: number): void {
+    if (!(frameMs > 0) || frameMs > 500) return
+    this.frameMsAvg = 0.9 * this.frameMsAvg + 0.1 * frameMs
+    if (++this.framesSinceAdapt < 30) return
+    this.framesSinceAdapt = 0
+    let next = this.pixelRatio
+    if (this.frameMsAvg > 1000 / 35) next = Math.max(this.minPixelRatio, this.pixelRatio * 0.8)
+    else if (this.frameMsAvg < 1000 / 55) next = Math.min(this.maxPixelRatio, this.pixelRatio * 1.1)
+    if (Math.abs(next - this.pixelRatio) > 1e-3) {
+      this.pixelRatio = next
+      this.renderer.setPixelRatio(next)
+      if (this.width > 0) this.renderer.setSize(this.width, this.height, false)
+    }
   }
 
   /** Draw one frame (WebGL and labels). */

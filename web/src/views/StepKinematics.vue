@@ -21,8 +21,8 @@ const f = (v: number) => v.toFixed(1);
           <td>({{ state.result.summary.initial.hip_mm[i - 1].map(f).join(", ") }})</td>
           <td>({{ state.result.summary.initial.knee_mm[i - 1].map(f).join(", ") }})</td>
           <td>({{ state.result.summary.initial.foot_mm[i - 1].map(f).join(", ") }})</td>
-          <td>{{ state.result.summary.initial.alpha_deg[i - 1] }}°</td>
-          <td>{{ state.result.summary.initial.beta_deg[i - 1] }}°</td>
+          <td>{{ state.result.summary.initial.alpha_deg[i - 1].toFixed(2) }}°</td>
+          <td>{{ state.result.summary.initial.beta_deg[i - 1].toFixed(2) }}°</td>
         </tr>
       </tbody>
     </table>

@@ -66,7 +66,7 @@ const placedCount = computed(() => new Set(Object.values(state.doc.layout)).size
         @dragstart="onDragStart($event, k)"
         @click="selected = selected === k ? null : k"
       >
-        <span class="icon">{{ INSTRUMENTS[k].icon }}</span> {{ name(k) }} · {{ INSTRUMENTS[k].mass_kg }} kg
+        <span class="icon" :style="{ background: INSTRUMENTS[k].color }">{{ INSTRUMENTS[k].icon }}</span> {{ name(k) }} · {{ INSTRUMENTS[k].mass_kg }} kg
         <small v-if="placedCell(k)"> → {{ $t("instruments.cell", { n: placedCell(k) }) }}</small>
       </button>
       <p v-if="selected" class="hint" data-testid="instrument-selected">{{ $t("instruments.selected", { name: name(selected) }) }}</p>
@@ -94,7 +94,7 @@ const placedCount = computed(() => new Set(Object.values(state.doc.layout)).size
           >
             <span class="cell-num">{{ c }}</span>
             <template v-if="state.doc.layout[String(c)]">
-              <span class="icon">{{ INSTRUMENTS[state.doc.layout[String(c)]].icon }}</span>
+              <span class="icon" :style="{ background: INSTRUMENTS[state.doc.layout[String(c)]].color }">{{ INSTRUMENTS[state.doc.layout[String(c)]].icon }}</span>
               <span class="cell-name">{{ name(state.doc.layout[String(c)]) }}</span>
               <button type="button" class="remove" :data-testid="`remove-${c}`" @click.stop="remove(c)">×</button>
             </template>

@@ -85,8 +85,11 @@ function showIndex(i: number, forcePlots = false) {
   }
   if (i !== index.value) index.value = i
   const now = performance.now()
-  if (forcePlots || !clock.playing || now - lastPlotUpdate > 120) {
-    plots.value?.setCursor(i)
+  if (forcePlots || !clock.playing) {
+    plots.value?.setCursor(i, 'exact')
+    lastPlotUpdate = now
+  } else if (now - lastPlotUpdate > 50) {
+    plots.value?.setCursor(i, 'live')
     lastPlotUpdate = now
   }
 }
@@ -111,6 +114,7 @@ function frame(now: number) {
   }
   const sc = scene.value
   if (sc) {
+    if (clock.playing) sc.adapt(elapsed)
     if (sc.controls.update()) dirty = true
     if (dirty || clock.playing) {
       sc.renderer.render(sc.scene, sc.camera)
@@ -130,6 +134,7 @@ function seek(tt: number) {
 function togglePlay() {
   if (clock.playing) {
     clock = { ...clock, playing: false }
+    plots.value?.setCursor(index.value, 'exact')
   } else {
     clock = play(clock, tEnd.value)
     lastFrame = 0

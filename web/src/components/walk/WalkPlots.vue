@@ -3,12 +3,29 @@
  * The synchronised plots of the walk: one ECharts instance per plot, all sharing one time cursor
  * (moved imperatively by the parent through `setCursor`, outside Vue's reactivity) and one
  * axis-pointer group. Clicking a time plot asks the parent to seek there (`seek` event).
+ *
+ * Two cursor modes: `exact` writes the cursor into the charts (markLine, current ZMP/CoM points,
+ * polygon) — used when paused or seeking; `live` (during playback) only moves absolutely
+ * positioned DOM markers over the charts at the pixel of the current time / ZMP, and redraws the
+ * polygon only when the phase changes, so playback never re-renders a chart per frame.
  */
 import { computed, onBeforeUnmount, onMounted, ref, watch } from 'vue'
 import { useI18n } from 'vue-i18n'
 
 import { echarts, type ECharts } from '../../charts/echarts'
-import { type ChartNames, DEFAULT_NAMES, PLOTS, type PlotKey, plotAvailable, plotCursorPatch, plotOption } from '../../charts/options'
+import {
+  type ChartNames,
+  cursorPatch,
+  DEFAULT_NAMES,
+  GRID,
+  PLOTS,
+  type PlotKey,
+  plotAvailable,
+  plotCursorPatch,
+  plotOption,
+  polygonPatch,
+  zmpPointsHiddenPatch,
+} from '../../charts/options'
 import type { ResultDocument } from '../../scene/types'
 
 const props = defineProps<{ result: ResultDocument; initialIndex?: number }>()
@@ -17,6 +34,9 @@ const { t, locale } = useI18n()
 
 const keys = computed<PlotKey[]>(() => PLOTS.filter((k) => plotAvailable(k, props.result)))
 const els = new Map<PlotKey, HTMLElement>()
+const markers = new Map<string, HTMLElement>()
+let live = false
+let lastSwingLeg = -1
 const charts = new Map<PlotKey, ECharts>()
 const group = `walk-${Math.random().toString(36).slice(2)}`
 let index = props.initialIndex ?? 0
@@ -32,6 +52,11 @@ function names(): ChartNames {
 function setEl(key: PlotKey, el: unknown) {
   if (el instanceof HTMLElement) els.set(key, el)
   else els.delete(key)
+}
+
+function setMarker(name: string, el: unknown) {
+  if (el instanceof HTMLElement) markers.set(name, el)
+  else markers.delete(name)
 }
 
 function build() {
@@ -60,10 +85,59 @@ function dispose() {
   echarts.disconnect(group)
 }
 
-/** Move every plot's cursor to series index i (called by the panel, throttled). */
-function setCursor(i: number) {
+/**
+ * Move every plot's cursor to series index i.
+ *
+ * @param mode - `exact` (paused, seeking: into the charts) or `live` (playback: DOM markers).
+ */
+function setCursor(i: number, mode: 'exact' | 'live' = 'exact') {
   index = i
-  for (const [key, chart] of charts) chart.setOption(plotCursorPatch(key, props.result, i), { lazyUpdate: true, silent: true })
+  const doc = props.result
+  if (mode === 'exact') {
+    for (const [key, chart] of charts) chart.setOption(plotCursorPatch(key, doc, i), { lazyUpdate: true, silent: true })
+    for (const m of markers.values()) m.style.display = 'none'
+    live = false
+    lastSwingLeg = -1
+    return
+  }
+  if (!live) {
+    // Entering playback: take the in-chart cursor out; the markers stand in for it.
+    for (const [key, chart] of charts) {
+      chart.setOption(key === 'zmp' ? zmpPointsHiddenPatch() : cursorPatch(null), { lazyUpdate: true, silent: true })
+    }
+    live = true
+  }
+  const ts = doc.timeseries
+  for (const [key, chart] of charts) {
+    if (key === 'zmp') {
+      const swing = ts.swing_leg[i]
+      if (swing !== lastSwingLeg) {
+        chart.setOption(polygonPatch(doc, i), { lazyUpdate: true, silent: true })
+        lastSwingLeg = swing
+      }
+      const z = ts.zmp_mm?.[i] ?? null
+      const c = ts.com_mm[i]
+      place(markers.get('zmp-now'), z ? (chart.convertToPixel({ gridIndex: 0 }, [z[0], z[1]]) as number[]) : null)
+      place(markers.get('com-now'), chart.convertToPixel({ gridIndex: 0 }, [c[0], c[1]]) as number[])
+    } else {
+      const x = chart.convertToPixel({ xAxisIndex: 0 }, ts.t_s[i]) as number
+      const m = markers.get(`cursor-${key}`)
+      if (m) {
+        m.style.display = 'block'
+        m.style.transform = `translateX(${x}px)`
+      }
+    }
+  }
+}
+
+function place(el: HTMLElement | undefined, p: number[] | null) {
+  if (!el) return
+  if (!p || !Number.isFinite(p[0]) || !Number.isFinite(p[1])) {
+    el.style.display = 'none'
+    return
+  }
+  el.style.display = 'block'
+  el.style.transform = `translate(${p[0]}px, ${p[1]}px)`
 }
 
 function resize() {
@@ -98,7 +172,14 @@ defineExpose({ setCursor, resize })
   <div ref="host" class="walk-plots" data-testid="walk-plots">
     <figure v-for="key in keys" :key="key" class="walk-plot" :data-testid="`walk-plot-${key}`">
       <figcaption>{{ t(`walk.plots.${key}`) }}</figcaption>
-      <div :ref="(el) => setEl(key, el)" class="walk-plot-canvas" />
+      <div class="walk-plot-box">
+        <div :ref="(el) => setEl(key, el)" class="walk-plot-canvas" />
+        <template v-if="key === 'zmp'">
+          <div :ref="(el) => setMarker('zmp-now', el)" class="walk-live-dot zmp" />
+          <div :ref="(el) => setMarker('com-now', el)" class="walk-live-dot com" />
+        </template>
+        <div v-else :ref="(el) => setMarker(`cursor-${key}`, el)" class="walk-live-cursor" :style="{ top: `${GRID.top}px`, bottom: `${GRID.bottom}px` }" />
+      </div>
     </figure>
   </div>
 </template>
@@ -122,8 +203,39 @@ defineExpose({ setCursor, resize })
   font-weight: 600;
   color: #334;
 }
+.walk-plot-box {
+  position: relative;
+}
 .walk-plot-canvas {
   width: 100%;
   height: 230px;
+}
+.walk-live-cursor {
+  display: none;
+  position: absolute;
+  left: 0;
+  width: 0;
+  border-left: 1.5px solid #111;
+  pointer-events: none;
+  will-change: transform;
+}
+.walk-live-dot {
+  display: none;
+  position: absolute;
+  left: -6px;
+  top: -6px;
+  width: 11px;
+  height: 11px;
+  border-radius: 50%;
+  pointer-events: none;
+  will-change: transform;
+}
+.walk-live-dot.zmp {
+  background: #e63946;
+}
+.walk-live-dot.com {
+  background: #222;
+  transform-origin: center;
+  border-radius: 2px;
 }
 </style>

@@ -30,4 +30,12 @@ for (const [name, query] of shots) {
   await page.screenshot({ path: `${out}${name}-full.png`, fullPage: true })
   console.log('wrote', name)
 }
+// While playing at 8×: the live cursors over the plots follow the robot.
+await page.goto(`${base}/scene-harness.html?fixture=example2&locale=en`)
+await page.waitForSelector('[data-testid="walk-play"]')
+await page.selectOption('[data-testid="walk-speed"]', '8')
+await page.click('[data-testid="walk-play"]')
+await page.waitForTimeout(2500)
+await page.screenshot({ path: `${out}walk-playing-full.png`, fullPage: true })
+console.log('wrote walk-playing', await page.textContent('[data-testid="walk-phase"]'))
 await browser.close()
