@@ -351,3 +351,30 @@ def test_finish_needs_the_result_step(client):
     s.ok(1)
     r = client.post(s.url("/finish"), headers=s.headers)
     assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER"
+
+
+def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
+    """rel_tol 0.05 of the class: an answer 3 % off a numeric key scores (default 0.5 % would not)."""
+    from quadlab.assessment import select_questions
+    from quadlab.service import services
+
+    refs = reference_answers()
+
+    def big_step7(seed):
+        return [q.id for q in select_questions(seed) if q.step == "masses" and q.kind == "numeric"
+                and abs(refs[q.id]) > 10]
+
+    seed = next(x for x in range(1000) if big_step7(x))
+    monkeypatch.setattr(services, "new_seed", lambda: seed)
+    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.05}}).json()
+    s = Student(client, class_code=cls["code"])
+    plain = Student(client)  # same seed, default tolerance
+    for st in (s, plain):
+        st.ok(1)
+        st.design_steps(example(EX2))
+    qid = big_step7(seed)[0]
+    out = s.answer(qid, refs[qid] * 1.03).json()
+    assert out["points"] == 5 and out["reference"]["tolerance"] == pytest.approx(0.05 * abs(out["reference"]["value"]))
+    assert plain.answer(qid, refs[qid] * 1.03).json()["points"] == 0
+    bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.5}})
+    assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "settings.rel_tol"

@@ -279,8 +279,9 @@ BANK: tuple[Question, ...] = (
              "", r"\bar s=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k}",
              lambda d: _num(_summary(d)["s_bar"]), needs="run"),
     _numeric("com_acc_x", "velocity_acceleration", "stability",
-             "计算 $t=T_{su}/4$ 时整机质心的加速度 $\\ddot x_c$（中心差分，单位 mm/s²）。",
-             "Compute the centre-of-mass acceleration $\\ddot x_c$ at $t=T_{su}/4$ (central difference, in mm/s²).",
+             "计算第 $j=\\lfloor n_{su}/4\\rfloor$ 个采样点（默认设置下 $t=2.50$ s）整机质心的加速度 $\\ddot x_c$（中心差分，单位 mm/s²）。",
+             "Compute the centre-of-mass acceleration $\\ddot x_c$ at sample $j=\\lfloor n_{su}/4\\rfloor$ "
+             "($t=2.50$ s with the default settings; central difference, in mm/s²).",
              "mm/s²", r"\ddot{\mathbf p}_c(t_j)=\frac{\mathbf p_c(t_{j+1})-2\mathbf p_c(t_j)+\mathbf p_c(t_{j-1})}{\Delta t^2}",
              lambda d: _num(_sample(d, "com_acc_mm_s2", _n(d, "T_su_s") // 4)[0]), needs="run"),
     _choice("zmp_formula", "zmp", "stability",
