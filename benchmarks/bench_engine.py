@@ -1,0 +1,222 @@
+"""Engine benchmark (issue #2): ``quadlab.simulate`` on SPEC §7.2 example 2 against two baselines.
+
+Usage::
+
+    PYTHONPATH=src python3 benchmarks/bench_engine.py [--runs 20] [--quick] [--profile] [--json OUT]
+
+Measures, in one process:
+
+* ``quadlab.simulate`` (the whole SPEC §6 document) at dt = 0.01 s and 0.001 s, median of ``--runs``;
+* baseline (a): a per-sample Python loop over a floating-base Pinocchio model
+  (``pinocchio.centerOfMass`` + ``pinocchio.rnea`` for every sample; q, v, a taken from the
+  simulate output, built before the clock starts, so the baseline is timed at its fastest);
+* baseline (b): ``benchmarks/plain_pipeline.py``, the plain per-sample textbook pipeline;
+* ``quadlab.dumps`` of the full dt = 0.01 s document, and its size;
+* peak memory of ``simulate`` at dt = 0.001 s with ``timeseries_stride`` 10, in a fresh child
+  process (ru_maxrss growth and tracemalloc peak).
+
+Targets (issue #2): ≥ 10× the Pinocchio loop and ≥ 100× the plain loop at dt = 0.01 s; < 300 MB.
+Prints the figures; never asserts a time. With ``--profile`` (or when a target is missed) it
+prints the cProfile hot spots of ``simulate`` at dt = 0.01 s.
+"""
+from __future__ import annotations
+
+import argparse
+import copy
+import cProfile
+import io
+import json
+import platform
+import pstats
+import statistics
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+ROOT = HERE.parent
+sys.path.insert(0, str(HERE))
+sys.path.insert(0, str(ROOT / "src"))
+
+import numpy as np  # noqa: E402
+
+import plain_pipeline  # noqa: E402
+import quadlab  # noqa: E402
+
+EXAMPLE = Path("/work/shared/spec/examples/example2_centre_column.input.json")
+
+
+def example2() -> dict:
+    if EXAMPLE.is_file():
+        return json.loads(EXAMPLE.read_text())
+    from quadlab.engine.inputs import EXAMPLE_INPUTS  # the embedded §7 inputs
+
+    return copy.deepcopy(EXAMPLE_INPUTS[2])
+
+
+def with_dt(doc: dict, dt: float, stride: int = 1) -> dict:
+    d = copy.deepcopy(doc)
+    d["dt_s"] = dt
+    d["timeseries_stride"] = stride
+    return d
+
+
+def median_time(fn, runs: int) -> tuple[float, list[float]]:
+    times = []
+    for _ in range(runs):
+        t0 = time.perf_counter()
+        fn()
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), times
+
+
+def pinocchio_baseline(doc: dict, out: dict):
+    """A closure running centerOfMass + rnea at every sample of ``out`` (q, v, a prepared here)."""
+    import pinocchio as pin
+
+    import pinocchio_model
+
+    model, _ = pinocchio_model.build(doc)
+    data = model.createData()
+    ts = out["timeseries"]
+    q = pinocchio_model.configurations(ts)
+    v, a = pinocchio_model.velocities(ts, float(out["input"]["dt_s"]))
+    rows = [(q[j], v[j], a[j]) for j in range(len(q))]
+    com, rnea = pin.centerOfMass, pin.rnea
+
+    def loop():
+        for qj, vj, aj in rows:
+            com(model, data, qj)
+            rnea(model, data, qj, vj, aj)
+
+    return loop
+
+
+MEMORY_CHILD = r"""
+import json, resource, sys, tracemalloc
+sys.path.insert(0, {src!r})
+import quadlab
+doc = json.loads({doc!r})
+quadlab.simulate(json.loads({small!r}))          # warm imports and caches
+base = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+tracemalloc.start()
+out = quadlab.simulate(doc)
+cur, peak = tracemalloc.get_traced_memory()
+tracemalloc.stop()
+after = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+print(json.dumps({{"status": out["status"], "n_samples": len(out["timeseries"]["t_s"]),
+                  "tracemalloc_peak_MB": peak / 2**20, "ru_maxrss_before_MB": base / 1024,
+                  "ru_maxrss_after_MB": after / 1024}}))
+"""
+
+
+def memory_probe(doc: dict) -> dict:
+    src = MEMORY_CHILD.format(src=str(ROOT / "src"), doc=json.dumps(with_dt(doc, 0.001, 10)),
+                              small=json.dumps(with_dt(doc, 0.1)))
+    res = subprocess.run([sys.executable, "-c", src], capture_output=True, text=True, check=True)
+    return json.loads(res.stdout.strip().splitlines()[-1])
+
+
+def profile(doc: dict, top: int = 25) -> str:
+    pr = cProfile.Profile()
+    d = with_dt(doc, 0.01)
+    pr.enable()
+    for _ in range(5):
+        quadlab.simulate(copy.deepcopy(d))
+    pr.disable()
+    buf = io.StringIO()
+    st = pstats.Stats(pr, stream=buf).strip_dirs().sort_stats("tottime")
+    st.print_stats(top)
+    return buf.getvalue()
+
+
+def main(argv: list[str] | None = None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--runs", type=int, default=20, help="runs per median (simulate and dt=0.01 baselines)")
+    ap.add_argument("--slow-runs", type=int, default=3, help="runs of the baselines at dt=0.001")
+    ap.add_argument("--quick", action="store_true", help="5 runs, skip the dt=0.001 baselines")
+    ap.add_argument("--profile", action="store_true", help="always print cProfile hot spots")
+    ap.add_argument("--json", type=Path, help="also write the figures to this file")
+    args = ap.parse_args(argv)
+    runs = 5 if args.quick else args.runs
+
+    base = example2()
+    res: dict = {"python": platform.python_version(), "numpy": np.__version__,
+                 "machine": platform.machine(), "runs": runs}
+    print(f"quadlab benchmark — SPEC §7.2 example 2 (python {res['python']}, numpy {res['numpy']})")
+
+    # first, while this process is small: Linux keeps ru_maxrss across fork + exec, so a child
+    # started later would inherit this process's peak
+    mem = memory_probe(base)
+    res["memory"] = mem
+
+    docs = {}
+    for dt in (0.01, 0.001):
+        d = with_dt(base, dt)
+        out = quadlab.simulate(copy.deepcopy(d))  # warm-up, and the source of q, v, a
+        assert out["status"] == "completed", out["status"]
+        docs[dt] = (d, out)
+        med, _ = median_time(lambda d=d: quadlab.simulate(copy.deepcopy(d)), runs)
+        res[f"simulate_{dt}"] = med
+        print(f"  simulate        dt={dt:<6} N_s={len(out['timeseries']['t_s']):>6}  "
+              f"median {med * 1e3:9.2f} ms  ({runs} runs)")
+
+    for dt in (0.01, 0.001):
+        if args.quick and dt == 0.001:
+            continue
+        n = runs if dt == 0.01 else args.slow_runs
+        d, out = docs[dt]
+        try:
+            loop = pinocchio_baseline(d, out)
+        except ImportError:  # pragma: no cover - pinocchio is a bench dependency
+            print("  pinocchio not installed: baseline (a) skipped")
+            break
+        loop()
+        med, _ = median_time(loop, n)
+        res[f"pinocchio_{dt}"] = med
+        print(f"  pinocchio loop  dt={dt:<6} median {med * 1e3:9.2f} ms  ({n} runs)   "
+              f"ratio {med / res[f'simulate_{dt}']:7.1f}x")
+    for dt in (0.01, 0.001):
+        if args.quick and dt == 0.001:
+            continue
+        n = runs if dt == 0.01 else args.slow_runs
+        d, _ = docs[dt]
+        med, _ = median_time(lambda d=d: plain_pipeline.run(d), n)
+        res[f"plain_{dt}"] = med
+        print(f"  plain pipeline  dt={dt:<6} median {med * 1e3:9.2f} ms  ({n} runs)   "
+              f"ratio {med / res[f'simulate_{dt}']:7.1f}x")
+
+    out = docs[0.01][1]
+    raw = quadlab.dumps(out)
+    med, _ = median_time(lambda: quadlab.dumps(out), runs)
+    res["dumps_0.01"], res["dumps_bytes"] = med, len(raw)
+    print(f"  dumps           dt=0.01   median {med * 1e3:9.2f} ms  size {len(raw) / 1e6:.2f} MB")
+    t0 = time.perf_counter()
+    full = quadlab.simulate(copy.deepcopy(docs[0.01][0]))
+    quadlab.dumps(full)
+    res["simulate_plus_dumps_0.01"] = time.perf_counter() - t0
+
+    print(f"  memory          dt=0.001, stride 10: tracemalloc peak {mem['tracemalloc_peak_MB']:.1f} MB, "
+          f"process ru_maxrss {mem['ru_maxrss_after_MB']:.1f} MB (before the run "
+          f"{mem['ru_maxrss_before_MB']:.1f} MB), N_s written {mem['n_samples']}")
+
+    targets = []
+    if "pinocchio_0.01" in res:
+        targets.append(("≥ 10x the Pinocchio loop at dt=0.01", res["pinocchio_0.01"] / res["simulate_0.01"] >= 10))
+    targets.append(("≥ 100x the plain loop at dt=0.01", res["plain_0.01"] / res["simulate_0.01"] >= 100))
+    targets.append(("< 300 MB at dt=0.001, stride 10", mem["ru_maxrss_after_MB"] < 300))
+    res["targets"] = {name: ok for name, ok in targets}
+    print("targets:")
+    for name, ok in targets:
+        print(f"  [{'met' if ok else 'MISSED'}] {name}")
+    if args.profile or not all(ok for _, ok in targets):
+        print("cProfile of simulate at dt=0.01 (5 runs, by own time):")
+        print(profile(base))
+    if args.json:
+        args.json.write_text(json.dumps(res, indent=1))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
