@@ -177,6 +177,16 @@ export class RobotScene {
     }
   }
 
+  /** Back to the full pixel ratio (when paused: still frames are cheap). */
+  restoreResolution(): void {
+    this.frameMsAvg = 16.7
+    this.framesSinceAdapt = 0
+    if (this.pixelRatio === this.maxPixelRatio) return
+    this.pixelRatio = this.maxPixelRatio
+    this.renderer.setPixelRatio(this.pixelRatio)
+    if (this.width > 0) this.renderer.setSize(this.width, this.height, false)
+  }
+
   /** Draw one frame (WebGL and labels). */
   render(): void {
     if (this.disposed) return

@@ -109,7 +109,10 @@ function frame(now: number) {
   if (clock.playing) {
     clock = advance(clock, elapsed, speed.value, tEnd.value)
     time.value = clock.time
-    if (!clock.playing) playing.value = false
+    if (!clock.playing) {
+      playing.value = false
+      scene.value?.restoreResolution()
+    }
     showIndex(indexAt(clock.time), !clock.playing)
   }
   const sc = scene.value
@@ -135,6 +138,8 @@ function togglePlay() {
   if (clock.playing) {
     clock = { ...clock, playing: false }
     plots.value?.setCursor(index.value, 'exact')
+    scene.value?.restoreResolution()
+    dirty = true
   } else {
     clock = play(clock, tEnd.value)
     lastFrame = 0
