@@ -89,7 +89,7 @@ function tick(now: number) {
   pending.forEach((cb) => cb(now))
 }
 
-function mountPanel(props: Record<string, unknown>, locale: 'zh-CN' | 'en' = 'en') {
+function mountPanel(props: any, locale: 'zh-CN' | 'en' = 'en') {
   const i18n = createI18n({ legacy: false, locale, fallbackLocale: 'zh-CN', messages: walkMessages })
   return mount(WalkPanel, { props, global: { plugins: [i18n] }, attachTo: document.body })
 }
