@@ -4,7 +4,8 @@ import createClient from "openapi-fetch";
 import type { components, paths } from "./schema";
 
 export type Schemas = components["schemas"];
-export const http = createClient<paths>({ baseUrl: "" });
+// fetch is looked up at call time (tests replace it)
+export const http = createClient<paths>({ baseUrl: "", fetch: (req: Request) => globalThis.fetch(req) });
 
 export class ApiError extends Error {
   constructor(

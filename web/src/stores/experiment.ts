@@ -90,7 +90,7 @@ export async function withBusy<T>(label: string, fn: () => Promise<T>): Promise<
     return await fn();
   } catch (e) {
     if (e instanceof API.ApiError) state.error = { message: e.message, message_en: e.message_en };
-    else state.error = { message: `无法连接服务器：${String(e)}`, message_en: `Cannot reach the server: ${String(e)}` };
+    else state.error = { message: `请求失败：${String(e)}`, message_en: `The request failed: ${String(e)}` };
     return undefined;
   } finally {
     clearTimeout(timer);
@@ -184,8 +184,8 @@ export async function saveAndNext(): Promise<void> {
 function stepResult(step: StepId): Record<string, unknown> | null {
   const r = state.result;
   const answered = state.questions.filter((q) => q.step === step && q.submitted).map((q) => ({ id: q.id, points: q.points }));
-  if (step === "masses" && r) return { masses_kg: r.summary.masses_kg, answered };
-  if (step === "kinematics" && r) return { initial: r.summary.initial.body_center_mm, answered };
+  if (step === "masses" && r) return { masses_kg: r.summary.masses_kg ?? null, answered };
+  if (step === "kinematics" && r) return { initial_body_center_mm: r.summary.initial?.body_center_mm ?? null, answered };
   if (step === "walk" && r) return { status: r.status };
   if ((step === "stability" || step === "dynamics") && r) return { s_bar: r.summary.s_bar, answered };
   return null;

@@ -1,0 +1,128 @@
+import { afterEach, beforeEach, describe, expect, it, vi } from "vitest";
+import { nextTick } from "vue";
+import { advance, initialStepState } from "../model/steps";
+import { resetForTests, saveAndNext, state, stepErrors, stepInputs, withBusy } from "./experiment";
+
+type Handler = (url: string, init: RequestInit) => { status: number; body: unknown };
+let calls: { url: string; method: string; body: unknown; token: string | null }[] = [];
+
+function mockFetch(handler: Handler) {
+  vi.stubGlobal(
+    "fetch",
+    vi.fn(async (input: Request | string, init?: RequestInit) => {
+      const req = input instanceof Request ? input : new Request(String(input), init);
+      const text = req.method === "GET" ? "" : await req.text();
+      const url = new URL(req.url).pathname;
+      calls.push({ url, method: req.method, body: text ? JSON.parse(text) : null, token: req.headers.get("x-attempt-token") });
+      const { status, body } = handler(url, { method: req.method });
+      return new Response(JSON.stringify(body), { status, headers: { "Content-Type": "application/json" } });
+    }),
+  );
+}
+
+const summary = (status: string) => ({
+  schema_version: "1.1",
+  status,
+  input: {},
+  summary: { first_exit: status === "fell" ? { t_s: 30.01, phase_label: "BR" } : null, stages: [] },
+  timeseries: {},
+  extensions: { summary: {}, timeseries: {} },
+});
+
+function atGait() {
+  let s = initialStepState();
+  for (let i = 0; i < 5; i++) s = advance(s);
+  state.steps = s;
+  state.doc.layout = { "2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel" };
+}
+
+beforeEach(() => {
+  resetForTests();
+  calls = [];
+  vi.stubGlobal("location", new URL("http://127.0.0.1:8000/"));
+});
+afterEach(() => vi.unstubAllGlobals());
+
+describe("experiment store", () => {
+  it("blocks a step with errors and reports them by field", () => {
+    state.steps = { ...initialStepState(), current: "frame" };
+    state.doc.frame.length_mm = 5000;
+    expect(stepErrors("frame").map((e) => e.field)).toEqual(["frame.length_mm"]);
+    expect(stepErrors("legs")).toEqual([]);
+  });
+
+  it("saves only the keys a step owns", () => {
+    expect(Object.keys(stepInputs("gait")).sort()).toEqual(["dt_s", "gait", "s_ref", "swing_trajectory"]);
+    expect(stepInputs("environment")).toEqual({ slope_deg: 10, gravity: { environment: "moon" } });
+  });
+
+  it("simulates after the gait step with the plot stride and opens the masses step", async () => {
+    mockFetch((url) => (url === "/api/simulations" ? { status: 200, body: summary("completed") } : { status: 404, body: {} }));
+    atGait();
+    await saveAndNext();
+    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual(["POST /api/simulations"]);
+    expect((calls[0].body as { timeseries_stride: number }).timeseries_stride).toBe(10);
+    expect(state.steps.current).toBe("masses");
+    expect(state.result?.status).toBe("completed");
+  });
+
+  it("shows the server's 422 errors next to their fields and returns to that step", async () => {
+    mockFetch(() => ({
+      status: 422,
+      body: { schema_version: "1.1", status: "invalid_input", errors: [{ code: "E_RANGE", field: "legs.L1_mm", message: "超出", message_en: "out of range" }] },
+    }));
+    atGait();
+    await saveAndNext();
+    expect(state.steps.current).toBe("legs");
+    expect(stepErrors("legs").map((e) => e.message_en)).toEqual(["out of range"]);
+  });
+
+  it("records the attempt's run before the walk and opens the result step on a fall", async () => {
+    mockFetch((url) => {
+      if (url.endsWith("/runs")) return { status: 200, body: { run: { id: 1 }, return_to: { step: 4 }, result: summary("fell") } };
+      if (url.endsWith("/questions")) return { status: 200, body: [] };
+      return { status: 200, body: { number: 8 } };
+    });
+    state.attempt = { id: "a1", token: "tok" };
+    state.doc.layout = { "2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel" };
+    await nextTick();
+    state.result = summary("completed") as never;
+    let s = initialStepState();
+    for (let i = 0; i < 7; i++) s = advance(s);
+    state.steps = { ...s, runStatus: "completed" };
+    expect(state.steps.current).toBe("kinematics");
+    await saveAndNext();
+    expect(state.error).toBeNull();
+    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual([
+      "PUT /api/attempts/a1/steps/8",
+      "POST /api/attempts/a1/runs",
+      "GET /api/attempts/a1/questions",
+    ]);
+    expect(calls.every((c) => c.token === "tok")).toBe(true);
+    expect(state.steps.current).toBe("result");
+    expect(state.steps.runStatus).toBe("fell");
+  });
+
+  it("shows progress only for a wait longer than half a second", async () => {
+    vi.useFakeTimers();
+    let release: () => void = () => {};
+    const p = withBusy("x", () => new Promise<void>((r) => (release = r)));
+    await vi.advanceTimersByTimeAsync(400);
+    expect(state.busy).toBe(false);
+    await vi.advanceTimersByTimeAsync(200);
+    expect(state.busy).toBe(true);
+    release();
+    await p;
+    expect(state.busy).toBe(false);
+    vi.useRealTimers();
+  });
+
+  it("turns a refusal into a bilingual error", async () => {
+    mockFetch(() => ({ status: 409, body: { errors: [{ code: "E_STEP_ORDER", field: "step", message: "请先完成第 7 步", message_en: "finish step 7" }] } }));
+    state.attempt = { id: "a1", token: "tok" };
+    state.steps = { ...initialStepState(), current: "environment", done: ["intro"] };
+    await saveAndNext();
+    expect(state.error).toEqual({ message: "请先完成第 7 步", message_en: "finish step 7" });
+    expect(state.steps.current).toBe("environment");
+  });
+});
