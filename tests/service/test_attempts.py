@@ -128,18 +128,18 @@ def test_design_steps_are_validated_as_typed(client):
     s.ok(1)
     r = s.put(2, {"slope_deg": 45, "gravity": {"environment": "moon"}})
     assert r.status_code == 422
-    errs = r.json()["errors"][0]["errors"]
+    errs = r.json()["errors"]
     assert [(e["code"], e["field"]) for e in errs] == [("E_RANGE", "slope_deg")]
     assert errs[0]["message"] and errs[0]["message_en"]
     s.ok(2, {"slope_deg": 10, "gravity": {"environment": "moon"}})
     r = s.put(3, {"frame": {"material": "steel", "length_mm": 100}})
-    assert r.status_code == 422 and r.json()["errors"][0]["errors"][0]["field"] == "frame.length_mm"
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "frame.length_mm"
     r = s.put(3, {"frame": {"material": "steel"}, "layout": {}})
     assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_FIELD"
     s.ok(3, {"frame": {"material": "steel"}})
     r = s.put(4, {"layout": {"1": "camera", "2": "camera"}})
     assert r.status_code == 422
-    assert {e["code"] for e in r.json()["errors"][0]["errors"]} >= {"E_LAYOUT_DUPLICATE"}
+    assert {e["code"] for e in r.json()["errors"]} >= {"E_LAYOUT_DUPLICATE"}
 
 
 # --- questions -------------------------------------------------------------------------------------
@@ -378,3 +378,29 @@ def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
     assert plain.answer(qid, refs[qid] * 1.03).json()["points"] == 0
     bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.5}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "settings.rel_tol"
+
+
+def test_run_reports_field_errors_of_a_design_made_invalid_later(client):
+    """H = 700 mm is valid for L1 + L2 = 800 mm, not after the legs shrink to 680 mm (0.9 × 680 = 612)."""
+    s = Student(client)
+    doc = example(EX2)
+    doc["gait"] = {"H_mm": 700}
+    _to_walk(s, doc)
+    s.ok(5, {"legs": {**doc["legs"], "L1_mm": 320, "L2_mm": 360}})  # an earlier step, saved again
+    r = s.run()
+    assert r.status_code == 422
+    errs = r.json()["errors"]
+    assert [(e["code"], e["field"]) for e in errs] == [("E_RANGE", "gait.H_mm")]
+    assert "612" in errs[0]["message_en"] and errs[0]["message"]
+    assert s.state()["runs_list"] == [], "an invalid design is not a run"
+
+
+def test_question_step_result_keeps_the_clients_and_adds_the_points(client):
+    s = Student(client)
+    s.ok(1)
+    s.design_steps(example(EX2))
+    pts = _answer_all(s, 7, right=True)
+    st = s.ok(7, result={"masses_kg": {"total": 72.4532}})
+    res = st["steps"][6]["result"]
+    assert res["masses_kg"] == {"total": 72.4532} and res["points"] == pts == 15
+    assert sorted(q["id"] for q in res["questions"]) == sorted(q["id"] for q in s.questions() if q["step_number"] == 7)

@@ -12,9 +12,17 @@ class ApiError(Exception):
         super().__init__(message_en)
         self.status = status
         self.error = {"code": code, "field": field, "message": message, "message_en": message_en, **extra}
+        self.errors = [self.error]
 
     def body(self) -> dict[str, Any]:
-        return {"errors": [self.error]}
+        return {"errors": self.errors}
+
+
+def field_errors(errors: list[dict[str, Any]]) -> ApiError:
+    """422 with the engine's SPEC §2.12 errors as they are (each with its own field and messages)."""
+    err = ApiError(422, errors[0]["code"], errors[0]["message"], errors[0]["message_en"], field=errors[0]["field"])
+    err.errors = list(errors)
+    return err
 
 
 def not_found(what_zh: str, what_en: str, value: str, field: str = "") -> ApiError:

@@ -22,7 +22,7 @@ from quadlab import assessment
 from quadlab.assessment import BY_ID, KeyUnavailable
 from quadlab.assessment.grading import DEFAULT_REL_TOL
 from quadlab.service import steps as S
-from quadlab.service.errors import ApiError, forbidden, not_found
+from quadlab.service.errors import ApiError, field_errors, forbidden, not_found
 from quadlab.service.models import Attempt, AttemptQuestion, Design, Run, SchoolClass, Step, StepEvent, utcnow
 from quadlab.service.security import digest, new_code, new_seed, new_token, token_matches
 
@@ -69,9 +69,8 @@ RESULTS = _ResultCache(size=4)
 
 
 def invalid_design(errors: list[dict]) -> ApiError:
-    err = ApiError(422, "E_DESIGN", "设计输入无效，请按各字段的提示修改。", "the design is invalid; see the field errors.")
-    err.error["errors"] = errors
-    return err
+    """422 whose ``errors`` are the SPEC §2.12 errors of the design (field, code, zh-CN and English)."""
+    return field_errors(errors)
 
 
 # --- classes ------------------------------------------------------------------------------------
@@ -229,16 +228,16 @@ def save_step(session: Session, attempt: Attempt, number: int, inputs: dict[str,
                            f"submit every question of this step first: {', '.join(open_q)}.",
                            field="questions", questions=open_q)
         answered = [q for q in attempt.questions if q.step_number == number]
-        result = {"questions": [{"id": q.question_id, "points": q.points} for q in answered],
+        result = {**(result or {}), "questions": [{"id": q.question_id, "points": q.points} for q in answered],
                   "points": sum(q.points or 0 for q in answered)}
     if number == S.WALK_STEP:
         last = attempt.runs[-1] if attempt.runs else None
         if last is None or last.status != "completed" or last.design != design_of(attempt):
             raise ApiError(409, "E_RUN_REQUIRED", "请先用当前设计完成一次完整的行走仿真。",
                            "run the walk with the current design first; it must complete.", field="run")
-        result = {"run_id": last.id, "status": last.status, "s_bar": last.s_bar}
+        result = {**(result or {}), "run_id": last.id, "status": last.status, "s_bar": last.s_bar}
     if number == S.RESULT_STEP:
-        result = grade_summary(attempt)
+        result = {**(result or {}), **grade_summary(attempt)}
     now = utcnow()
     row = _step_row(session, attempt, number)
     start = started_at or row.opened_at or now
