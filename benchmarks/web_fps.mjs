@@ -6,7 +6,8 @@
 // Serves web/ with Vite's dev server (unless --url points at a running one), opens the walk-panel
 // harness (web/scene-harness.html: WalkPanel on the SPEC §7.2 result, timeseries_stride 10) at
 // 1366×768 in Debian's /usr/bin/chromium (headless, software WebGL), presses play at the given
-// speed and counts requestAnimationFrame callbacks in 1-s windows over ~5 s while the robot walks.
+// speed, lets the view settle for --warmup seconds (2; the dynamic resolution finds its level), then
+// counts requestAnimationFrame callbacks in 1-s windows over --seconds (5) while the robot walks.
 // Prints the per-window rates and their median as JSON; exits 1 if the view never rendered.
 import { createRequire } from 'node:module'
 import { dirname, join } from 'node:path'
@@ -21,6 +22,7 @@ const args = Object.fromEntries(
 )
 const seconds = Number(args.seconds ?? 5)
 const speed = String(args.speed ?? '1')
+const warmup = Number(args.warmup ?? 2)
 const fixture = args.fixture ?? 'example2'
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
@@ -51,6 +53,7 @@ try {
   await page.selectOption('[data-testid="walk-speed"]', speed)
   await page.waitForTimeout(1000) // let shaders compile and charts settle
   await page.click('[data-testid="walk-play"]')
+  await page.waitForTimeout(warmup * 1000)
   const result = await page.evaluate(async (windowS) => {
     const windows = []
     let frames = 0
@@ -82,6 +85,7 @@ try {
     viewport: '1366x768',
     fixture,
     speed: Number(speed),
+    warmup_s: warmup,
     webgl,
     windows_fps: result.windows.map((x) => Math.round(x * 10) / 10),
     median_fps: Math.round(median * 10) / 10,

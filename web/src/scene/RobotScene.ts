@@ -157,15 +157,15 @@ export class RobotScene {
   }
 
   /**
-   * Dynamic resolution: feed the wall time between two animated frames [ms]. Every 30 frames,
+   * Dynamic resolution: feed the wall time between two animated frames [ms]. Every 12 frames,
    * if the average frame took longer than 1/35 s the drawing buffer's pixel ratio drops by 20 %
    * (not below 0.5); if it took less than 1/55 s it rises by 10 % (not above the device's, at
    * most 2). Software WebGL (no GPU) then stays fluid at the cost of sharpness.
    */
   adapt(frameMs: number): void {
     if (!(frameMs > 0) || frameMs > 500) return
-    this.frameMsAvg = 0.9 * this.frameMsAvg + 0.1 * frameMs
-    if (++this.framesSinceAdapt < 30) return
+    this.frameMsAvg = 0.75 * this.frameMsAvg + 0.25 * frameMs
+    if (++this.framesSinceAdapt < 12) return
     this.framesSinceAdapt = 0
     let next = this.pixelRatio
     if (this.frameMsAvg > 1000 / 35) next = Math.max(this.minPixelRatio, this.pixelRatio * 0.8)
