@@ -27,8 +27,6 @@ const fixture = args.fixture ?? 'example2'
 const CHROMIUM_ARGS = [
   '--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking',
   '--disable-component-update', '--disable-sync',
-  // WebGL on the CPU (SwiftShader): with --disable-gpu, Chromium needs this to create a context.
-  '--enable-unsafe-swiftshader',
 ]
 
 let server = null

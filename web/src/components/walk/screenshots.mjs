@@ -9,7 +9,7 @@ const out = new URL('../../../../artifacts/', import.meta.url).pathname
 mkdirSync(out, { recursive: true })
 const browser = await chromium.launch({
   executablePath: '/usr/bin/chromium',
-  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync', '--enable-unsafe-swiftshader'],
+  args: ['--headless', '--no-sandbox', '--disable-gpu', '--disable-background-networking', '--disable-component-update', '--disable-sync'],
 })
 const shots = [
   ['walk-pose-t0', 'fixture=example2&mode=pose&locale=zh-CN'],
