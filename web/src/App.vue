@@ -40,8 +40,14 @@ const current = computed(() => state.steps.current);
 const blocked = computed(() => stepErrors(current.value).length > 0);
 const isLast = computed(() => current.value === "report");
 const introMissing = computed(() => current.value === "intro" && (!state.student.name.trim() || !state.student.number.trim()));
+// the server refuses a quiz step with an open question (E_QUESTIONS_OPEN)
+const openQuestions = computed(() => state.questions.some((q) => q.step === current.value && !q.submitted));
 const nextBlocked = computed(
-  () => blocked.value || introMissing.value || (current.value === "result" && state.result?.status !== "completed"),
+  () =>
+    blocked.value ||
+    introMissing.value ||
+    openQuestions.value ||
+    (current.value === "result" && state.result?.status !== "completed"),
 );
 
 function setLocale(l: Locale) {

@@ -126,3 +126,17 @@ describe("experiment store", () => {
     expect(state.steps.current).toBe("environment");
   });
 });
+
+describe("double clicks", () => {
+  it("saves a step once and moves one step when Next is clicked twice", async () => {
+    mockFetch(() => ({ status: 200, body: { number: 5 } }));
+    state.attempt = { id: "a1", token: "tok" };
+    let s = initialStepState();
+    for (let i = 0; i < 4; i++) s = advance(s);
+    state.steps = s;
+    expect(state.steps.current).toBe("legs");
+    await Promise.all([saveAndNext(), saveAndNext()]);
+    expect(calls.filter((c) => c.method === "PUT").map((c) => c.url)).toEqual(["/api/attempts/a1/steps/5"]);
+    expect(state.steps.current).toBe("gait");
+  });
+});

@@ -155,9 +155,20 @@ export async function markOpened(step: StepId): Promise<void> {
  * kinematics step runs it as the attempt's recorded run (POST /api/attempts/{id}/runs), whose
  * status decides: a fall or an unreachable plan opens the result step with the reason.
  */
+let saving = false;
+
 export async function saveAndNext(): Promise<void> {
   const step = state.steps.current;
-  if (stepErrors(step).length) return;
+  if (saving || stepErrors(step).length) return; // a second click while saving is ignored
+  saving = true;
+  try {
+    await saveAndNextOnce(step);
+  } finally {
+    saving = false;
+  }
+}
+
+async function saveAndNextOnce(step: StepId): Promise<void> {
   const ok = await withBusy("save", async () => {
     if (step === "intro") await ensureAttempt();
     if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
@@ -168,7 +179,7 @@ export async function saveAndNext(): Promise<void> {
     }
     return true;
   });
-  if (!ok) return;
+  if (!ok || state.steps.current !== step) return;
   if (step === "gait" && state.result) {
     state.steps = advance({ ...state.steps, runStatus: state.result.status });
     return;
