@@ -385,7 +385,7 @@ def test_run_reports_field_errors_of_a_design_made_invalid_later(client):
     s = Student(client)
     doc = example(EX2)
     doc["gait"] = {"H_mm": 700}
-    _to_walk(s, doc)
+    _to_walk(s, doc, right=None)  # not Example 2's plan any more: guesses
     s.ok(5, {"legs": {**doc["legs"], "L1_mm": 320, "L2_mm": 360}})  # an earlier step, saved again
     r = s.run()
     assert r.status_code == 422
