@@ -3,8 +3,9 @@ import { computed, watch, type Component } from "vue";
 import { useI18n } from "vue-i18n";
 import BusyOverlay from "./components/common/BusyOverlay.vue";
 import ProgressBar from "./components/common/ProgressBar.vue";
+import RunOutcome from "./components/common/RunOutcome.vue";
 import { LOCALES, type Locale } from "./i18n";
-import { STEP_IDS, stepNumber, type StepId } from "./model/steps";
+import { INPUT_STEPS, STEP_IDS, stepNumber, type StepId } from "./model/steps";
 import { back, markOpened, saveAndNext, state, stepErrors } from "./stores/experiment";
 import StepDynamics from "./views/StepDynamics.vue";
 import StepEnvironment from "./views/StepEnvironment.vue";
@@ -83,6 +84,7 @@ watch(current, (s) => void markOpened(s));
     <p v-if="state.error" class="error banner" role="alert" data-testid="api-error">
       {{ locale === "en" ? state.error.message_en : state.error.message }}
     </p>
+    <RunOutcome v-if="state.lastStop && INPUT_STEPS.includes(current)" :result="state.lastStop" reminder />
     <component :is="VIEWS[current]" :data-testid="`view-${current}`" />
     <footer class="nav no-print">
       <button type="button" data-testid="btn-back" :disabled="current === STEP_IDS[0]" @click="back">{{ $t("app.back") }}</button>

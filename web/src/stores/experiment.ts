@@ -35,6 +35,8 @@ export interface ExperimentState {
   busyLabel: string;
   error: { message: string; message_en: string } | null;
   shareCode: string | null;
+  /** The run that sent the student back (fall or unreachable), shown on the design steps. */
+  lastStop: ResultDoc | null;
 }
 
 export const state = reactive<ExperimentState>({
@@ -51,6 +53,7 @@ export const state = reactive<ExperimentState>({
   busyLabel: "",
   error: null,
   shareCode: null,
+  lastStop: null,
 });
 
 /** Live errors of the design, and the server's by field (both shown next to the field). */
@@ -230,6 +233,7 @@ export async function recordRun(): Promise<boolean> {
     return false;
   }
   state.result = out.result;
+  if (out.result.status === "completed") state.lastStop = null;
   lastDoc = JSON.stringify(state.doc);
   await refreshQuestions();
   return true;
@@ -261,6 +265,7 @@ export function open(step: StepId): void {
 
 /** After a fall or an unreachable plan: back to the step that must change. */
 export function goBackAfterRun(): void {
+  state.lastStop = state.result;
   state.steps = sendBack(state.steps);
   state.result = null;
 }
@@ -299,5 +304,6 @@ export function resetForTests(): void {
     busy: false,
     error: null,
     shareCode: null,
+    lastStop: null,
   });
 }

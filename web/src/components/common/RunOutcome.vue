@@ -5,14 +5,14 @@ import { computed } from "vue";
 import type { ResultDoc } from "../../model/result";
 import { goBackAfterRun } from "../../stores/experiment";
 
-const props = defineProps<{ result: ResultDoc }>();
+const props = defineProps<{ result: ResultDoc; reminder?: boolean }>();
 const fe = computed(() => props.result.summary.first_exit);
 const un = computed(() => props.result.summary.unreachable);
 const f = (v: number | null | undefined, d = 2) => (v === null || v === undefined ? "—" : v.toFixed(d));
 </script>
 
 <template>
-  <div class="outcome bad" data-testid="run-outcome" role="alert">
+  <div class="outcome bad" :data-testid="reminder ? 'stop-reminder' : 'run-outcome'" role="alert">
     <p v-if="result.status === 'fell' && fe && fe.reason === 'zmp_outside'" data-testid="fall-reason">
       {{ $t("result.fell", { phase: fe.phase_label, t: f(fe.t_s), x: f(fe.zmp_mm?.[0], 1), y: f(fe.zmp_mm?.[1], 1), m: f(fe.margin_mm, 3) }) }}
     </p>
@@ -21,7 +21,8 @@ const f = (v: number | null | undefined, d = 2) => (v === null || v === undefine
       {{ $t("result.unreachable", { leg: un.leg, phase: un.phase_label, t: f(un.t_s), reason: $t(`result.${un.reason}`), l: f(un.hip_foot_distance_mm, 1) }) }}
     </p>
     <p>{{ $t("result.noGrade") }} {{ $t("result.kept") }}</p>
-    <button v-if="result.status === 'fell'" type="button" class="primary" data-testid="btn-back-instruments" @click="goBackAfterRun">
+    <template v-if="reminder" />
+    <button v-else-if="result.status === 'fell'" type="button" class="primary" data-testid="btn-back-instruments" @click="goBackAfterRun">
       {{ $t("result.backInstruments") }}
     </button>
     <button v-else type="button" class="primary" data-testid="btn-back-geometry" @click="goBackAfterRun">{{ $t("result.backGeometry") }}</button>
