@@ -404,3 +404,17 @@ def test_question_step_result_keeps_the_clients_and_adds_the_points(client):
     res = st["steps"][6]["result"]
     assert res["masses_kg"] == {"total": 72.4532} and res["points"] == pts == 15
     assert sorted(q["id"] for q in res["questions"]) == sorted(q["id"] for q in s.questions() if q["step_number"] == 7)
+
+
+def test_every_save_is_in_the_record(client):
+    s = Student(client)
+    s.ok(1, result={"viewed": True})
+    s.ok(2, {"slope_deg": 5, "gravity": {"environment": "mars"}})
+    s.ok(1)
+    r = client.get(s.url("/events"), headers=s.headers)
+    assert r.status_code == 200
+    ev = r.json()
+    assert [(e["number"], e["repeat"]) for e in ev] == [(1, 1), (2, 1), (1, 2)]
+    assert ev[0]["result"] == {"viewed": True} and ev[1]["inputs"]["gravity"] == {"environment": "mars"}
+    assert all(e["started_at"] and e["ended_at"] for e in ev)
+    assert client.get(s.url("/events")).status_code == 403

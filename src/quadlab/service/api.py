@@ -87,6 +87,13 @@ def get_attempt(attempt: OwnedAttempt) -> dict[str, Any]:
     return services.attempt_state(attempt)
 
 
+@router.get("/attempts/{attempt_id}/events", response_model=list[schemas.StepEventView], tags=["attempts"],
+            responses={403: ERRORS, 404: ERRORS})
+def attempt_events(attempt: OwnedAttempt, session: SessionDep) -> list[dict[str, Any]]:
+    """Every save of every step with its inputs, result, start and end time (the ilab-x record)."""
+    return services.step_events(session, attempt)
+
+
 @router.post("/attempts/{attempt_id}/steps/{number}/open", response_model=schemas.AttemptState, tags=["attempts"],
              responses={403: ERRORS, 404: ERRORS, 409: ERRORS})
 def open_step(number: int, attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]:

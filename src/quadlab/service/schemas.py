@@ -103,6 +103,16 @@ class StepState(BaseModel):
     ended_at: str | None
 
 
+class StepEventView(BaseModel):
+    number: int
+    name: str
+    repeat: int
+    inputs: dict[str, Any]
+    result: dict[str, Any] | None
+    started_at: str
+    ended_at: str
+
+
 class RunView(BaseModel):
     id: int
     status: Literal["completed", "fell", "unreachable"]

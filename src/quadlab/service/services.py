@@ -441,6 +441,13 @@ def attempt_state(attempt: Attempt) -> dict[str, Any]:
             "questions_total": len(attempt.questions)}
 
 
+def step_events(session: Session, attempt: Attempt) -> list[dict[str, Any]]:
+    """Every save of every step, in order (the ilab-x record of the experiment)."""
+    rows = session.scalars(select(StepEvent).where(StepEvent.attempt_id == attempt.id).order_by(StepEvent.id)).all()
+    return [{"number": e.number, "name": S.NAMES[e.number], "repeat": e.repeat, "inputs": e.inputs,
+             "result": e.result, "started_at": iso(e.started_at), "ended_at": iso(e.ended_at)} for e in rows]
+
+
 # --- shared designs -----------------------------------------------------------------------------
 
 def share_design(session: Session, document: dict[str, Any]) -> Design:
