@@ -340,10 +340,11 @@ def test_class_settings_are_read_only_for_students(client):
     s = Student(client, class_code=cls["code"])
     s.ok(1)
     s.design_steps(example(EX2), steps=(2, 3, 4, 5))
-    r = s.put(6, {"swing_trajectory": "rectangle", "gait": {"T_su_s": 10}})
-    assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_TEACHER_SETTING"
-    st = s.ok(6, {"swing_trajectory": "rectangle"})
-    assert st["design"]["gait"] == {"T_su_s": 5, "T_sw_s": 5} and st["teacher_settings"]["gait"]["T_su_s"] == 5
+    st = s.ok(6, {"swing_trajectory": "rectangle", "gait": {"T_su_s": 10, "k_S": 0.6}, "dt_s": 0.02})
+    assert st["steps"][5]["inputs"]["gait"] == {"T_su_s": 10, "k_S": 0.6}, "recorded as sent"
+    assert st["design"]["gait"] == {"T_su_s": 5, "T_sw_s": 5}, "the teacher's gait replaces the student's"
+    assert st["design"]["dt_s"] == 0.02, "a key the teacher did not set stays the student's"
+    assert st["teacher_settings"]["gait"]["T_su_s"] == 5
 
 
 def test_finish_needs_the_result_step(client):

@@ -196,12 +196,6 @@ def _check_design_step(attempt: Attempt, number: int, inputs: dict[str, Any]) ->
         raise ApiError(422, "E_FIELD", f"第 {number} 步不接受字段 {', '.join(unknown)}（允许：{', '.join(S.DESIGN_KEYS[number])}）。",
                        f"step {number} does not take {', '.join(unknown)} (allowed: {', '.join(S.DESIGN_KEYS[number])}).",
                        field=unknown[0])
-    if attempt.school_class is not None:
-        fixed = sorted(set(inputs) & set(S.TEACHER_KEYS) & set(_settings(attempt)))
-        if fixed:
-            raise ApiError(422, "E_TEACHER_SETTING", f"{', '.join(fixed)} 由教师设定，学生不能修改。",
-                           f"{', '.join(fixed)} is set by the teacher and cannot be changed by a student.",
-                           field=fixed[0])
     saved = {s.number: s.inputs for s in attempt.steps if s.repeat_count}
     saved[number] = inputs
     doc = S.assemble(saved, _settings(attempt))
