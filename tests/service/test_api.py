@@ -5,7 +5,6 @@ import json
 import subprocess
 import sys
 
-import orjson
 import pytest
 
 import quadlab

@@ -1,7 +1,6 @@
 """Attempts: tokens, the step-order rule, runs (fall → step 4, unreachable → 3), questions, grade, teachers."""
 from __future__ import annotations
 
-import copy
 import uuid
 
 import orjson

@@ -37,10 +37,6 @@ def iso(dt: datetime | None) -> str | None:
     return dt.isoformat()
 
 
-def _as_utc(dt: datetime) -> datetime:
-    return dt.replace(tzinfo=timezone.utc) if dt.tzinfo is None else dt.astimezone(timezone.utc)
-
-
 # --- simulation of an attempt's design for answer keys ------------------------------------------
 
 class _ResultCache:
