@@ -112,7 +112,9 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
         if path:
             candidate = (root / path).resolve()
             if candidate.is_relative_to(root) and candidate.is_file():
-                return FileResponse(candidate)
+                hashed = path.startswith("assets/")  # Vite's content-hashed bundles
+                return FileResponse(candidate, headers={"Cache-Control": "public, max-age=31536000, immutable"
+                                                        if hashed else "no-cache"})
         if index.is_file():
             return FileResponse(index, headers={"Cache-Control": "no-cache"})
         return HTMLResponse(_NOT_BUILT)
