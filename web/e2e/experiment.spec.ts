@@ -1,0 +1,340 @@
+// A student completes a whole experiment in the browser (issue #3, "How we will know it is
+// right"): clicks, typing and drags, the walk played, every question answered, the grade, the PDF
+// report — and no answer key reaches the client before its question is submitted.
+import { execFileSync } from "node:child_process";
+import { existsSync, readdirSync, readFileSync } from "node:fs";
+import { expect, test, type Page } from "@playwright/test";
+import {
+  answerAll,
+  intro,
+  LAYOUT_CENTRE,
+  next,
+  numbersIn,
+  placeInstruments,
+  recordApi,
+  Shots,
+  title,
+  type Seen,
+} from "./flow";
+
+/** Live values shown while designing (the browser's preview of SPEC §4.1–4.2), by question id. */
+const live: Record<string, number> = {};
+
+async function liveNumber(page: Page, testid: string): Promise<number> {
+  const nums = numbersIn((await page.getByTestId(testid).textContent()) ?? "");
+  expect(nums.length, `a number in ${testid}`).toBeGreaterThan(0);
+  return nums[nums.length - 1];
+}
+
+test("a student completes a whole experiment and downloads the report", async ({ page }) => {
+  const shots = new Shots(page);
+  const api = recordApi(page);
+  const pageErrors: string[] = [];
+  page.on("pageerror", (e) => pageErrors.push(e.message));
+
+  // 1 · introduction
+  await intro(page, "张三", "20260001");
+  await expect(page.getByTestId("gait-diagram")).toBeVisible();
+  await shots.take("intro");
+  await next(page, 2);
+
+  // 2 · environment: the Moon, a 10° slope (typed)
+  await page.getByTestId("gravity-moon").check();
+  await page.getByTestId("field-slope_deg").fill("10");
+  await expect(page.getByTestId("error-slope_deg")).toHaveCount(0);
+  await shots.take("environment");
+  await next(page, 3);
+
+  // 3 · frame: aluminium 900 × 600, live plate mass
+  await page.getByTestId("field-frame-material").selectOption("aluminium_alloy");
+  await page.getByTestId("field-frame-length_mm").fill("900");
+  await page.getByTestId("field-frame-width_mm").fill("600");
+  live.m_body = await liveNumber(page, "live-plate-mass");
+  expect(live.m_body).toBeCloseTo(2700 * 0.9 * 0.6 * 0.005, 3); // ρ1·l·w·d with d = 5 mm
+  await shots.take("frame");
+  await next(page, 4);
+
+  // 4 · instruments: one dragged, the others with the keyboard; the CoM marker moves
+  const com0 = await page.getByTestId("com-marker").getAttribute("data-x");
+  await placeInstruments(page, LAYOUT_CENTRE, 1);
+  const com1 = await page.getByTestId("com-marker").getAttribute("data-x");
+  expect(com1).not.toEqual(com0);
+  // SPEC §7.2: ᶠp_G = (44.207, 0, 0) mm for the centre column
+  expect(Number(com1)).toBeCloseTo(44.207, 2);
+  live.p_G_x = Number(com1);
+  await shots.take("instruments");
+  await next(page, 5);
+
+  // 5 · legs: solid rectangle 30 × 40, L1 380, L2 420 (typed), live masses
+  await page.getByTestId("section-rect_solid").check();
+  await page.getByTestId("field-legs-section-a_mm").fill("30");
+  await page.getByTestId("field-legs-section-b_mm").fill("40");
+  await page.getByTestId("field-legs-L1_mm").fill("380");
+  await page.getByTestId("field-legs-L2_mm").fill("420");
+  await expect(page.getByTestId("section-drawing")).toBeVisible();
+  live.m_thigh = await liveNumber(page, "live-thigh-mass");
+  live.m_shank = await liveNumber(page, "live-shank-mass");
+  live.M_tot = await liveNumber(page, "live-total-mass");
+  expect(live.M_tot).toBeCloseTo(72.453, 2); // SPEC §7.2
+  await shots.take("legs");
+  await next(page, 6);
+
+  // 6 · gait: rectangle; the teacher settings are read-only
+  await page.getByTestId("trajectory-choice-rectangle").check();
+  await expect(page.getByTestId("teacher-settings")).toBeVisible();
+  await shots.take("gait");
+  await next(page, 7); // simulates the design
+
+  // 7 · masses and CoM
+  expect(await answerAll(page, (id) => live[id])).toBeGreaterThan(0);
+  await shots.take("masses");
+  await next(page, 8);
+
+  // 8 · kinematics: the initial pose in 3D with its labels
+  await expect(page.getByTestId("initial-pose-table")).toBeVisible();
+  await answerAll(page);
+  await shots.take("kinematics");
+  await next(page, 9); // the attempt's recorded run: completes
+
+  // 9 · the walk: play, change the speed, pause, scrub
+  await expect(page.getByTestId("walk-canvas")).toBeVisible();
+  await expect(page.getByTestId("walk-plots")).toBeVisible();
+  await expect(page.getByTestId("plan-table")).toBeVisible();
+  const phase = page.getByTestId("walk-phase");
+  await shots.take("walk-start");
+  const t0 = numbersIn((await phase.textContent()) ?? "").pop();
+  await page.getByTestId("walk-speed").selectOption("8");
+  await page.getByTestId("walk-play").click();
+  await expect(page.getByTestId("walk-play")).toHaveAttribute("aria-pressed", "true");
+  await expect.poll(async () => numbersIn((await phase.textContent()) ?? "").pop()).not.toEqual(t0);
+  await page.getByTestId("walk-speed").selectOption("32");
+  await page.waitForTimeout(500);
+  await page.getByTestId("walk-play").click(); // pause
+  await expect(page.getByTestId("walk-play")).toHaveAttribute("aria-pressed", "false");
+  await shots.take("walk-playing");
+  // scrub to the middle of stage 2 (t = 30 s of 80 s: the BR swing)
+  const scrub = page.getByTestId("walk-scrubber");
+  const max = Number(await scrub.getAttribute("max"));
+  expect(max).toBeGreaterThan(10);
+  await scrub.evaluate((el, v) => {
+    const input = el as HTMLInputElement;
+    input.value = String(v);
+    input.dispatchEvent(new Event("input", { bubbles: true }));
+  }, Math.round((max * 35) / 80));
+  await expect(phase).toHaveAttribute("data-phase", "BR");
+  await expect(phase).toContainText("35.00");
+  // and the keyboard on the scrubber: End goes to the last sample
+  await scrub.focus();
+  await page.keyboard.press("End");
+  await expect(phase).toContainText("80.00");
+  await scrub.evaluate((el, v) => {
+    const input = el as HTMLInputElement;
+    input.value = String(v);
+    input.dispatchEvent(new Event("input", { bubbles: true }));
+  }, Math.round((max * 35) / 80));
+  await shots.take("walk-scrubbed");
+  await next(page, 10);
+
+  // 10 · stability
+  await expect(page.getByTestId("sbar-formula")).toBeVisible();
+  await answerAll(page);
+  await shots.take("stability");
+  await next(page, 11);
+
+  // 11 · dynamics
+  await expect(page.getByTestId("torque-table")).toBeVisible();
+  await answerAll(page);
+  await shots.take("dynamics");
+  await next(page, 12);
+
+  // 12 · result: the quiz and stability points; "next" finishes the attempt and opens the report
+  await expect(page.getByTestId("run-status")).toHaveText("completed");
+  await expect(page.getByTestId("grade-table")).toBeVisible();
+  await shots.take("result-before-finish");
+  await next(page, 13);
+  await expect(page.getByTestId("view-report")).toBeVisible();
+  // back to the result step: the final grade = quiz points + stability points, 0–100
+  await page.getByTestId("btn-back").click();
+  await expect(title(page)).toHaveText(/^12\. /);
+  await expect(page.getByTestId("finished")).toBeVisible();
+  const quiz = numbersIn((await page.getByTestId("quiz-points").textContent()) ?? "")[0];
+  const stab = numbersIn((await page.getByTestId("stability-points").textContent()) ?? "")[0];
+  const grade = numbersIn((await page.getByTestId("grade-total").textContent()) ?? "")[0];
+  expect(Number.isFinite(grade)).toBe(true);
+  expect(grade).toBeGreaterThanOrEqual(0);
+  expect(grade).toBeLessThanOrEqual(100);
+  expect(grade).toBe(quiz + stab);
+  expect(stab).toBeGreaterThanOrEqual(0);
+  expect(stab).toBeLessThanOrEqual(40);
+  expect(quiz % 5).toBe(0);
+  await shots.take("result");
+
+  // the points shown are the server's: the graded answers it sent, and the finished attempt's grade
+  await api.settle();
+  const answers = api.log.filter((e) => /\/questions\/[^/]+\/answer$/.test(new URL(e.url).pathname) && e.status === 200);
+  expect(answers).toHaveLength(12);
+  const graded = answers.map((e) => JSON.parse(e.body) as { id: string; points: number });
+  expect(quiz).toBe(graded.reduce((s, q) => s + q.points, 0));
+  const finished = api.log.filter((e) => /\/finish$/.test(new URL(e.url).pathname) && e.status === 200);
+  expect(finished).toHaveLength(1);
+  expect((JSON.parse(finished[0].body) as { grade: number }).grade).toBe(grade);
+  // the masses answers typed from the live values are right (they are the engine's numbers)
+  for (const q of graded.filter((g) => g.id in live)) expect(q.points, `question ${q.id} answered with the live value`).toBe(5);
+
+  // 13 · report again (the progress bar), the printable page and the PDF download
+  await page.getByTestId("step-nav-report").click();
+  await expect(title(page)).toHaveText(/^13\. /);
+  await expect(page.getByTestId("view-report")).toBeVisible();
+  await expect(page.getByTestId("report-margin-plot")).toBeVisible();
+  await shots.take("report");
+  const download = page.waitForEvent("download");
+  await page.getByTestId("btn-pdf").click();
+  const file = await download;
+  expect(file.suggestedFilename()).toMatch(/\.pdf$/);
+  const pdfPath = await file.path();
+  const pdf = readFileSync(pdfPath);
+  expect(pdf.subarray(0, 5).toString("latin1")).toBe("%PDF-");
+  await file.saveAs(`${shots.dir}/report.pdf`);
+
+  expect(pageErrors, "no uncaught error in the page").toEqual([]);
+
+  // -------- no answer key reached the client before its question was submitted --------
+  await test.step("no answer key in any API response before its submission", async () => {
+    checkNoKeyBeforeSubmission(api.log);
+  });
+});
+
+interface Graded {
+  id: string;
+  kind?: string;
+  reference: { formula?: string; value?: number; tolerance?: number; option?: string } | null;
+}
+
+const MEASUREMENT = /^\/api\/(simulations|attempts\/[^/]+\/runs)$/;
+
+/** JSON paths of a number in a document (for the failure message). */
+function where(body: string, v: number): string {
+  const out: string[] = [];
+  const walk = (x: unknown, p: string) => {
+    if (x === v) out.push(p);
+    else if (x && typeof x === "object") for (const [k, y] of Object.entries(x)) walk(y, `${p}.${k}`);
+  };
+  try {
+    walk(JSON.parse(body), "$");
+  } catch {
+    return "(not JSON)";
+  }
+  return out.join(", ") || "(as text)";
+}
+
+/**
+ * A response split into what is checked for keys and the experiment's measurements (docs/api.md:
+ * the simulation results and the attempt's recorded runs, `runs_list` of an attempt state).
+ */
+function splitMeasurements(e: Seen): [string, string] {
+  if (MEASUREMENT.test(new URL(e.url).pathname)) return ["", e.body];
+  try {
+    const doc = JSON.parse(e.body) as Record<string, unknown>;
+    if (doc && typeof doc === "object" && "runs_list" in doc) {
+      const { runs_list, ...rest } = doc;
+      return [JSON.stringify(rest), JSON.stringify(runs_list)];
+    }
+  } catch {
+    /* not JSON: checked whole */
+  }
+  return [e.body, ""];
+}
+
+/**
+ * For every answered question: no response seen before its answer response carries its key —
+ * the tolerance anywhere, the reference value in any non-measurement response (the question lists,
+ * attempt states, step saves), and in the question lists the fields `reference`, `points`,
+ * `correct` and `answer` are null until it is submitted. Simulation results are the experiment's
+ * measurements and are not redacted (docs/api.md); the values they share with a key are reported.
+ */
+function checkNoKeyBeforeSubmission(log: Seen[]): void {
+  const path = (e: Seen) => new URL(e.url).pathname;
+  const answers = log.filter((e) => /\/questions\/[^/]+\/answer$/.test(path(e)) && e.status === 200);
+  expect(answers.length).toBe(12);
+  const shared: string[] = [];
+  for (const a of answers) {
+    const q = JSON.parse(a.body) as Graded;
+    expect(q.reference, `question ${q.id} has its reference after submission`).not.toBeNull();
+    const before = log.filter((e) => e.seq < a.seq);
+    // the question list before submission: no key fields
+    for (const e of before.filter((x) => /\/questions$/.test(path(x)) && x.method === "GET")) {
+      const list = JSON.parse(e.body) as Array<Record<string, unknown>>;
+      const view = (Array.isArray(list) ? list : ((list as { questions?: unknown[] }).questions ?? [])) as Array<Record<string, unknown>>;
+      const mine = view.find((v) => v.id === q.id);
+      expect(mine, `question ${q.id} is in the list`).toBeTruthy();
+      for (const f of ["reference", "points", "correct", "answer"]) expect(mine![f] ?? null, `${q.id}.${f} before submission`).toBeNull();
+      expect(JSON.stringify(mine)).not.toMatch(/toleran|"key"|"value"/);
+    }
+    const ref = q.reference!;
+    const literalRe = (v: number) => new RegExp(`(^|[^0-9.])${JSON.stringify(v).replace(/[.+-]/g, "\\$&")}([^0-9]|$)`);
+    // a value with fewer than 4 significant digits (0, 1.5, …) matches unrelated numbers: not checked
+    const significant = (v: number) => JSON.stringify(v).split("e")[0].replace(/[^0-9]/g, "").replace(/^0+/, "").length;
+    if (typeof ref.value === "number" && significant(ref.value) >= 4) {
+      const re = literalRe(ref.value);
+      for (const e of before) {
+        const [checked, measured] = splitMeasurements(e);
+        if (re.test(measured)) shared.push(`${q.id}=${ref.value} in ${e.method} ${path(e)}`);
+        expect(re.test(checked), `${q.id}'s reference ${ref.value} in ${e.method} ${path(e)} before submission at ${where(checked, ref.value)}`).toBe(false);
+      }
+    }
+    if (typeof ref.tolerance === "number" && significant(ref.tolerance) >= 4) {
+      // a tolerance rel_tol·|a_ref| is derived by the grading code only: it appears nowhere before
+      // (the 0.01 floor of SPEC §4.26 is also Δt of every design: not checked)
+      const re = literalRe(ref.tolerance);
+      for (const e of before) expect(re.test(e.body), `${q.id}'s tolerance ${ref.tolerance} in ${e.method} ${path(e)}`).toBe(false);
+    }
+  }
+  if (shared.length) {
+    test.info().annotations.push({ type: "measurement", description: `reference values also in the simulation results: ${shared.join("; ")}` });
+    console.log(`[no-key] reference values that are also measurements in the run results: ${shared.join("; ")}`);
+  }
+}
+
+/** The question bank as the server holds it (prompts, formulas, options with the correct one first). */
+function bank(): Array<{ id: string; kind: string; prompt_zh: string; prompt_en: string; formula: string; options: string[] }> {
+  const py = existsSync("../.venv/bin/python") ? "../.venv/bin/python" : "python3";
+  const code =
+    "import json; from quadlab.assessment.bank import BANK; " +
+    "print(json.dumps([dict(id=q.id, kind=q.kind, prompt_zh=q.prompt_zh, prompt_en=q.prompt_en, formula=q.formula, options=list(q.options)) for q in BANK]))";
+  const out = execFileSync(py, ["-c", code], { env: { ...process.env, PYTHONPATH: "../src" } });
+  return JSON.parse(out.toString());
+}
+
+test("the built bundle carries no answer key, grading code or question bank", async ({ request }) => {
+  // every JS/CSS asset of the build, fetched from the running platform
+  const index = await (await request.get("/")).text();
+  const files = readdirSync("dist/assets").filter((f) => /\.(js|css)$/.test(f));
+  for (const m of index.matchAll(/(?:src|href)="\/?(assets\/[^"]+\.(?:js|css))"/g)) expect(files).toContain(m[1].slice("assets/".length));
+  expect(files.some((f) => f.endsWith(".js"))).toBe(true);
+  const assets: Record<string, string> = {};
+  for (const f of files) {
+    const res = await request.get(`/assets/${f}`);
+    expect(res.status(), f).toBe(200);
+    assets[f] = await res.text();
+  }
+  const all = Object.values(assets).join("\n");
+  // names and constants of quadlab.assessment.grading / bank and the service's key fields
+  for (const marker of ["rel_tol", "REL_TOL", "ABS_TOL", "ROUNDING_SLACK", "answer_key", "tolerance", "KeyUnavailable", "reference_value", "knowledge_point_zh"]) {
+    expect(all.includes(marker), `"${marker}" in the bundle`).toBe(false);
+  }
+  // the SPEC §4.26 tolerance max(0.005·|a|, 0.01) written as code (minified: .005 / .01)
+  expect(all).not.toMatch(/Math\.max\([^()]*(?:0?\.005|0?\.01)[^()]*Math\.abs|Math\.abs\([^()]*\)\s*\*\s*0?\.005/);
+  const questions = bank();
+  expect(questions.length).toBeGreaterThanOrEqual(24);
+  const escaped = (s: string) => [s, JSON.stringify(s).slice(1, -1)];
+  for (const q of questions) {
+    // the prompts come from the API only
+    for (const p of [q.prompt_zh, q.prompt_en]) for (const s of escaped(p)) expect(all.includes(s), `prompt of ${q.id} in the bundle`).toBe(false);
+    // a choice question's option set (the correct formula first) is not shipped: at most one of its
+    // formulas may appear in the bundle (e.g. the s̄ formula shown with the student's numbers)
+    if (q.kind === "choice") {
+      const inBundle = q.options.filter((o) => escaped(o).some((s) => all.includes(s)));
+      expect(inBundle.length, `options of ${q.id} in the bundle: ${inBundle.join(" | ")}`).toBeLessThanOrEqual(1);
+    }
+  }
+});
