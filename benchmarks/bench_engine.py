@@ -62,13 +62,19 @@ def with_dt(doc: dict, dt: float, stride: int = 1) -> dict:
     return d
 
 
-def median_time(fn, runs: int) -> tuple[float, list[float]]:
-    times = []
+def median_time(fn, runs: int) -> tuple[float, float]:
+    """Median wall-clock time and median process CPU time of ``runs`` calls [s].
+
+    The CPU time is reported beside the wall clock because the machine may be shared: CPU time
+    is much less sensitive to other processes competing for the cores.
+    """
+    wall, cpu = [], []
     for _ in range(runs):
-        t0 = time.perf_counter()
+        c0, t0 = time.process_time(), time.perf_counter()
         fn()
-        times.append(time.perf_counter() - t0)
-    return statistics.median(times), times
+        wall.append(time.perf_counter() - t0)
+        cpu.append(time.process_time() - c0)
+    return statistics.median(wall), statistics.median(cpu)
 
 
 def pinocchio_baseline(doc: dict, out: dict):
@@ -157,10 +163,10 @@ def main(argv: list[str] | None = None) -> int:
         out = quadlab.simulate(copy.deepcopy(d))  # warm-up, and the source of q, v, a
         assert out["status"] == "completed", out["status"]
         docs[dt] = (d, out)
-        med, _ = median_time(lambda d=d: quadlab.simulate(copy.deepcopy(d)), runs)
-        res[f"simulate_{dt}"] = med
+        med, cpu = median_time(lambda d=d: quadlab.simulate(copy.deepcopy(d)), runs)
+        res[f"simulate_{dt}"], res[f"simulate_{dt}_cpu"] = med, cpu
         print(f"  simulate        dt={dt:<6} N_s={len(out['timeseries']['t_s']):>6}  "
-              f"median {med * 1e3:9.2f} ms  ({runs} runs)")
+              f"median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  ({runs} runs)")
 
     for dt in (0.01, 0.001):
         if args.quick and dt == 0.001:
@@ -173,25 +179,26 @@ def main(argv: list[str] | None = None) -> int:
             print("  pinocchio not installed: baseline (a) skipped")
             break
         loop()
-        med, _ = median_time(loop, n)
-        res[f"pinocchio_{dt}"] = med
-        print(f"  pinocchio loop  dt={dt:<6} median {med * 1e3:9.2f} ms  ({n} runs)   "
-              f"ratio {med / res[f'simulate_{dt}']:7.1f}x")
+        med, cpu = median_time(loop, n)
+        res[f"pinocchio_{dt}"], res[f"pinocchio_{dt}_cpu"] = med, cpu
+        print(f"  pinocchio loop  dt={dt:<6} median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  ({n} runs)"
+              f"   ratio {med / res[f'simulate_{dt}']:7.1f}x (cpu {cpu / res[f'simulate_{dt}_cpu']:7.1f}x)")
     for dt in (0.01, 0.001):
         if args.quick and dt == 0.001:
             continue
         n = runs if dt == 0.01 else args.slow_runs
         d, _ = docs[dt]
-        med, _ = median_time(lambda d=d: plain_pipeline.run(d), n)
-        res[f"plain_{dt}"] = med
-        print(f"  plain pipeline  dt={dt:<6} median {med * 1e3:9.2f} ms  ({n} runs)   "
-              f"ratio {med / res[f'simulate_{dt}']:7.1f}x")
+        med, cpu = median_time(lambda d=d: plain_pipeline.run(d), n)
+        res[f"plain_{dt}"], res[f"plain_{dt}_cpu"] = med, cpu
+        print(f"  plain pipeline  dt={dt:<6} median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  ({n} runs)"
+              f"   ratio {med / res[f'simulate_{dt}']:7.1f}x (cpu {cpu / res[f'simulate_{dt}_cpu']:7.1f}x)")
 
     out = docs[0.01][1]
     raw = quadlab.dumps(out)
-    med, _ = median_time(lambda: quadlab.dumps(out), runs)
-    res["dumps_0.01"], res["dumps_bytes"] = med, len(raw)
-    print(f"  dumps           dt=0.01   median {med * 1e3:9.2f} ms  size {len(raw) / 1e6:.2f} MB")
+    med, cpu = median_time(lambda: quadlab.dumps(out), runs)
+    res["dumps_0.01"], res["dumps_0.01_cpu"], res["dumps_bytes"] = med, cpu, len(raw)
+    print(f"  dumps           dt=0.01   median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  "
+          f"size {len(raw) / 1e6:.2f} MB")
     t0 = time.perf_counter()
     full = quadlab.simulate(copy.deepcopy(docs[0.01][0]))
     quadlab.dumps(full)
@@ -203,8 +210,10 @@ def main(argv: list[str] | None = None) -> int:
 
     targets = []
     if "pinocchio_0.01" in res:
-        targets.append(("≥ 10x the Pinocchio loop at dt=0.01", res["pinocchio_0.01"] / res["simulate_0.01"] >= 10))
-    targets.append(("≥ 100x the plain loop at dt=0.01", res["plain_0.01"] / res["simulate_0.01"] >= 100))
+        targets.append(("≥ 10x the Pinocchio loop at dt=0.01 (cpu time)",
+                         res["pinocchio_0.01_cpu"] / res["simulate_0.01_cpu"] >= 10))
+    targets.append(("≥ 100x the plain loop at dt=0.01 (cpu time)",
+                    res["plain_0.01_cpu"] / res["simulate_0.01_cpu"] >= 100))
     targets.append(("< 300 MB at dt=0.001, stride 10", mem["ru_maxrss_after_MB"] < 300))
     res["targets"] = {name: ok for name, ok in targets}
     print("targets:")
