@@ -32,20 +32,16 @@ def test_ik_spot_checks(a_deg, b_deg):
 
 
 @settings(max_examples=500, deadline=None)
-@given(r=st.floats(1e-6, 1.0 - 1e-6), phi=st.floats(-np.pi, np.pi),
+@given(r=st.floats(0.0, 1.0), phi=st.floats(-np.pi, np.pi),
        l1=st.floats(0.32, 0.42), l2=st.floats(0.36, 0.48))
 def test_fk_of_ik_is_identity(r, phi, l1, l2):
-    """FK(IK(p)) = p for every reachable hip–foot vector (an identity, not a stored number).
-
-    At the workspace boundary itself (ℓ = |L1 − L2| or L1 + L2) arccos has an infinite slope, so
-    round-off of 1e-16 in its argument moves the angles by ~1e-8 rad; r stays 1e-6 inside.
-    """
+    """FK(IK(p)) = p for every reachable hip–foot vector, the straight and folded leg included."""
     lo, hi = max(abs(l1 - l2), 0.01), l1 + l2
     ell = lo + r * (hi - lo)
     x, z = ell * np.sin(phi), -ell * np.cos(phi)
     a, b = kinematics.inverse_kinematics(np.array(x), np.array(z), l1, l2)
     _, qp = kinematics.leg_vectors(a, b, l1, l2)
-    assert np.hypot(qp[0] - x, qp[2] - z) < 1e-9
+    assert np.hypot(qp[0] - x, qp[2] - z) < 1e-14
     assert b <= 0  # the knee branch that contains β0 = −90°
 
 
@@ -129,3 +125,26 @@ def test_kinematics_vectorised_equals_scalar():
             assert (aj, bj) == (A[j, i], B[j, i])
     np.testing.assert_allclose(A, a, atol=1e-12)
     np.testing.assert_allclose(qp[..., 1], 0.0, atol=1e-15)
+
+
+def test_ik_equals_the_arccos_formulas_of_the_spec():
+    """The atan2 form is the spec's arccos form (SPEC §4.11), away from the boundary to 1e-13 rad."""
+    rng = np.random.default_rng(11)
+    ell = rng.uniform(0.05, 0.79, 1000)
+    ang = rng.uniform(-1.0, 1.0, 1000)
+    x, z = ell * np.sin(ang), -ell * np.cos(ang)
+    a, b = kinematics.inverse_kinematics(x, z, L1, L2)
+    beta = -np.arccos((x**2 + z**2 - L1**2 - L2**2) / (2 * L1 * L2))
+    alpha = np.arctan2(-x, -z) + np.arccos((x**2 + z**2 + L1**2 - L2**2) / (2 * L1 * ell))
+    np.testing.assert_allclose(b, beta, atol=1e-13)
+    np.testing.assert_allclose(a, alpha, atol=1e-13)
+
+
+def test_fk_of_ik_at_the_straight_leg():
+    """k_S = 1 lands the foot where the leg is straight: ℓ = L1 + L2 (up to 1e-12 m allowed)."""
+    for ell in (L1 + L2, L1 + L2 + 5e-13, abs(L1 - L2)):
+        for ang in np.linspace(-1.2, 1.2, 25):
+            x, z = ell * np.sin(ang), -ell * np.cos(ang)
+            a, b = kinematics.inverse_kinematics(np.array(x), np.array(z), L1, L2)
+            _, qp = kinematics.leg_vectors(a, b, L1, L2)
+            assert np.hypot(qp[0] - x, qp[2] - z) < 1e-12

@@ -74,19 +74,22 @@ def first_unreachable(qp_F: np.ndarray, feet: np.ndarray, L1: float, L2: float) 
 def inverse_kinematics(x: np.ndarray, z: np.ndarray, L1: float, L2: float) -> tuple[np.ndarray, np.ndarray]:
     """α, β from ^F Q_iP_i = (x, 0, z) (SPEC §4.11; Erratum: β keeps −L1²).
 
-    β = −arccos((x² + z² − L1² − L2²) / 2L1L2),
-    α = atan2(−x, −z) + arccos((x² + z² + L1² − L2²) / 2L1ℓ).
-    The arccos arguments are clamped to [−1, 1] only after the reachability test.
+    β = −arccos(n / L2) and α = atan2(−x, −z) + arccos((L1 + n) / ℓ), with
+    n = (x² + z² − L1² − L2²) / 2L1, evaluated in the equivalent form
+    β = −atan2(m, n), α = atan2(−x, −z) + atan2(m, L1 + n), m = √(L2² − n²) ≥ 0.
+    Both arccos arguments share the one m, so near the straight or folded leg (where arccos has
+    an infinite slope and round-off alone moves an angle by 1e-8 rad) the two angles stay a
+    consistent pose and FK(IK(p)) = p to round-off. m is clamped at 0 (the arccos clamp of §4.11),
+    after the reachability test.
 
     Returns
     -------
     alpha, beta : ndarray, same shape as x [rad]
     """
-    ell2 = x * x + z * z
-    ell = np.sqrt(ell2)
-    n = (ell2 - L1 * L1 - L2 * L2) / (2.0 * L1)
-    beta = -np.arccos(np.clip(n / L2, -1.0, 1.0))
-    alpha = np.arctan2(-x, -z) + np.arccos(np.clip((L1 + n) / ell, -1.0, 1.0))
+    n = (x * x + z * z - L1 * L1 - L2 * L2) / (2.0 * L1)
+    m = np.sqrt(np.maximum(L2 * L2 - n * n, 0.0))
+    beta = -np.arctan2(m, n)
+    alpha = np.arctan2(-x, -z) + np.arctan2(m, L1 + n)
     return alpha, beta
 
 

@@ -15,6 +15,7 @@ from quadlab.engine.result import MM, PHASES, decimate, invalid_input, nullable,
 from quadlab.engine.scoring import round_half_away, stability_points
 
 FK_TOL = 1e-9  # m, SPEC §4.12 / §8.1
+NULLABLE_FLAGS = ("slip", "qp_feasible", "unilateral_ok")  # E1 flags, null at a lift-off sample (§4.15)
 
 
 def simulate(doc: Any) -> dict[str, Any]:
@@ -101,7 +102,7 @@ def run(design: Design) -> dict[str, Any]:
     ts["contact_force_B_N"] = f_B[rows]
     ts["contact_force_F_N"] = f_F[rows]
     ext_null = ext["timeseries"].pop("_null")[rows]
-    ext_ts = {key: nullable(value[rows], ext_null) if value.dtype == bool else value[rows]
+    ext_ts = {key: nullable(value[rows], ext_null) if key in NULLABLE_FLAGS else value[rows]
               for key, value in ext["timeseries"].items()}
     status = "fell" if fell else "completed"
     return {**base, "status": status, "timeseries": ts,
