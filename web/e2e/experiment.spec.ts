@@ -229,15 +229,19 @@ function where(body: string, v: number): string {
 
 /**
  * A response split into what is checked for keys and the experiment's measurements (docs/api.md:
- * the simulation results and the attempt's recorded runs, `runs_list` of an attempt state).
+ * the simulation results and the attempt's recorded runs: `runs_list` of an attempt state and the
+ * result the server records for step 9, the walk).
  */
 function splitMeasurements(e: Seen): [string, string] {
   if (MEASUREMENT.test(new URL(e.url).pathname)) return ["", e.body];
   try {
     const doc = JSON.parse(e.body) as Record<string, unknown>;
     if (doc && typeof doc === "object" && "runs_list" in doc) {
-      const { runs_list, ...rest } = doc;
-      return [JSON.stringify(rest), JSON.stringify(runs_list)];
+      // the attempt's runs, and step 9's recorded result (the walk: the run's summary)
+      const { runs_list, steps, ...rest } = doc as { runs_list: unknown; steps?: Array<{ number: number; result: unknown }> };
+      const walk = (steps ?? []).filter((st) => st.number === 9).map((st) => st.result);
+      const others = (steps ?? []).map((st) => (st.number === 9 ? { ...st, result: null } : st));
+      return [JSON.stringify({ ...rest, steps: others }), JSON.stringify([runs_list, walk])];
     }
   } catch {
     /* not JSON: checked whole */
