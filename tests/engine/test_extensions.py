@@ -518,3 +518,23 @@ def test_example2_extension_summary_consistent(example2):
     assert s["fell_slope_zmp"] is False and s["vertical_force_negative_any"] is False
     # in the quasi-static gait mu_req ≈ tan θ (§5.1)
     assert np.all(np.abs(ts["mu_required"].astype(float) - math.tan(math.radians(10))) < 0.02)
+
+
+def test_min_norm_closed_form_equals_pseudo_inverse():
+    """f_i = F/m + μ × d_i (Lagrange multipliers) equals pinv(A_eq) b_eq, for 3 and 4 feet."""
+    rng = np.random.default_rng(5)
+    n = 200
+    feet = rng.uniform(-0.5, 0.5, (n, 4, 3))
+    p_c = rng.uniform(-0.2, 0.2, (n, 3)) + [0, 0, 0.5]
+    F = rng.normal(size=(n, 3)) * 50 + [0, 0, 120]
+    swing = rng.integers(0, 5, n)
+    active = np.ones((n, 4), bool)
+    active[swing > 0, swing[swing > 0] - 1] = False
+    f = ext.min_norm_forces(feet, active, p_c, F)
+    for j in range(n):
+        legs = np.flatnonzero(active[j])
+        A = np.vstack([np.hstack([np.eye(3)] * len(legs)),
+                       np.hstack([np.cross(np.eye(3), feet[j, i] - p_c[j]).T * -1 for i in legs])])
+        x = np.linalg.pinv(A) @ np.concatenate([F[j], np.zeros(3)])
+        np.testing.assert_allclose(f[j, legs].ravel(), x, atol=1e-9 * 120)
+        assert np.all(f[j, ~active[j]] == 0.0)

@@ -168,11 +168,51 @@ def balance_equalities(feet_B, swing_leg, p_c, F_req) -> tuple[np.ndarray, np.nd
     return A_eq, b_eq
 
 
-def min_norm_forces(A_eq, b_eq) -> np.ndarray:
-    """Minimum-norm solution ``A^T (A A^T)^{-1} b`` of the equalities, batched; shape (n, 4, 3) [N]."""
-    A_eq = np.asarray(A_eq, dtype=float)
-    y = np.linalg.solve(A_eq @ np.swapaxes(A_eq, 1, 2), np.asarray(b_eq, dtype=float)[..., None])
-    return (np.swapaxes(A_eq, 1, 2) @ y)[..., 0].reshape(-1, 4, 3) + 0.0  # no -0.0
+def min_norm_forces(feet_B, active, p_c, F_req) -> np.ndarray:
+    """Minimum-norm solution ``A_eq^T (A_eq A_eq^T)^{-1} b_eq`` of the six equalities, closed form.
+
+    Minimising ½Σ‖f_i‖² under Σf_i = F and Σ r_i × f_i = 0 (r_i = P_i − p_c) gives, by Lagrange
+    multipliers λ, μ, f_i = λ + μ × r_i. With m support feet, r̄ their mean and d_i = r_i − r̄ the
+    force balance gives λ = F/m − μ × r̄, and the moment balance J μ = −r̄ × F with
+    J = Σ (‖d_i‖² I − d_i d_iᵀ), the "inertia" of the feet about their centroid (invertible unless
+    the feet are collinear). Hence f_i = F/m + μ × d_i: a 3×3 symmetric solve per sample, written
+    out, instead of a 6×6 one.
+
+    Parameters
+    ----------
+    feet_B : ndarray, shape (n, 4, 3)
+        Foot positions [m].
+    active : ndarray, shape (n, 4) bool
+        Support legs (3 or 4 per sample).
+    p_c : ndarray, shape (n, 3)
+        CoM [m].
+    F_req : ndarray, shape (n, 3)
+        Required force [N].
+
+    Returns
+    -------
+    ndarray, shape (n, 4, 3)
+        Forces [N]; zeros for the swing leg.
+    """
+    w = active.astype(float)[..., None]                                     # (n, 4, 1)
+    m = w.sum(axis=1)                                                       # (n, 1)
+    r = feet_B - p_c[:, None, :]
+    r_bar = (w * r).sum(axis=1) / m                                         # (n, 3)
+    d = (r - r_bar[:, None, :]) * w
+    dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
+    sxx, syy, szz = (dx * dx).sum(1), (dy * dy).sum(1), (dz * dz).sum(1)
+    sxy, sxz, syz = (dx * dy).sum(1), (dx * dz).sum(1), (dy * dz).sum(1)
+    # J = [[syy+szz, −sxy, −sxz], [−sxy, sxx+szz, −syz], [−sxz, −syz, sxx+syy]], inverted by its adjugate
+    a, b, c = syy + szz, sxx + szz, sxx + syy
+    e, f, h = -sxy, -sxz, -syz
+    adj = np.stack([np.stack([b * c - h * h, f * h - e * c, e * h - b * f], -1),
+                    np.stack([f * h - e * c, a * c - f * f, e * f - a * h], -1),
+                    np.stack([e * h - b * f, e * f - a * h, a * b - e * e], -1)], -2)
+    det = a * (b * c - h * h) - e * (e * c - h * f) + f * (e * h - b * f)
+    rhs = -np.cross(r_bar, F_req)
+    mu_vec = (adj @ rhs[..., None])[..., 0] / det[:, None]
+    f_i = F_req[:, None, :] / m[:, None] + np.cross(mu_vec[:, None, :], d)
+    return f_i * w + 0.0  # no -0.0
 
 
 # SPEC §5.1 — 4-sided friction pyramid in slope axes, f_n >= 0
@@ -379,15 +419,15 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
     with np.errstate(divide="ignore", invalid="ignore"):
         mu_lat = np.where(e3_null, np.nan, np.abs(F_req @ y_hat) / (F_req @ n_hat))
     feasible = ~e3_null & (mu_req <= mu) & (mu_lat <= mu) & inside
-    A_eq, b_eq = balance_equalities(feet_B, swing_leg, p_c, F_req)
-    f_qp = min_norm_forces(A_eq, b_eq)                                      # (n, 4, 3)
+    f_qp = min_norm_forces(feet_B, active, p_c, F_req)                      # (n, 4, 3)
     # The min-norm f minimises ½Σ‖f_i‖² under the equalities alone, a relaxation of the QP (same
     # objective, fewer constraints). Where it also satisfies every pyramid inequality it is
     # feasible for the QP and no feasible point can do better, so it IS the (unique) QP optimum.
     need_qp = feasible & ~_pyramid_ok(f_qp, active, theta, mu)
     js = np.flatnonzero(need_qp)
     if js.size:
-        f_sol, solved = _solve_qps(A_eq[js], b_eq[js], active[js], theta, mu, M_tot * g)
+        A_eq, b_eq = balance_equalities(feet_B[js], swing_leg[js], p_c[js], F_req[js])
+        f_sol, solved = _solve_qps(A_eq, b_eq, active[js], theta, mu, M_tot * g)
         f_qp[js[solved]] = f_sol[solved]
         # A failure is only reachable on the boundary of the feasible set (mu_req = mu or the
         # slope ZMP on an edge, to round-off), where the solver cannot certify feasibility:
