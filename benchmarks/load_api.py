@@ -194,7 +194,9 @@ def main(argv: list[str] | None = None) -> int:
                 stop_server(proc)
     parts = breakdown()
 
-    print(f"POST /api/simulations, SPEC §7.2 example, timeseries_stride {STRIDE}; {os.cpu_count()} cores; "
+    load = os.getloadavg()[0] if hasattr(os, "getloadavg") else float("nan")
+    print(f"POST /api/simulations, SPEC §7.2 example, timeseries_stride {STRIDE}; {os.cpu_count()} cores, "
+          f"load average {load:.1f} (other work on the machine slows every figure); "
           f"response {parts['body_bytes'] / 1024:.0f} KiB")
     print(f"{'clients':>7} {'requests':>8} {'ok':>5} {'errors':>6} {'p50 ms':>8} {'p95 ms':>8} {'max ms':>8} {'sim/s':>7}")
     for r in rows:
