@@ -293,3 +293,26 @@ def test_stride_keeps_every_mth_sample_and_the_last():
     assert doc["summary"] == full["summary"]
     np.testing.assert_array_equal(doc["timeseries"]["margin_mm"], full["timeseries"]["margin_mm"][idx])
     assert len(doc["extensions"]["timeseries"]["slip"]) == len(idx)
+
+
+def test_lift_off_sample_is_a_first_exit_with_null_zmp():
+    """§4.15: z̈_c + g ≤ 0 ends the run as `lift_off`; ZMP, margin and the E1/E3 entries are null."""
+    doc = {"frame": {"material": "aluminium_alloy", "length_mm": 600.0, "width_mm": 400.0},
+           "legs": {"material": "steel", "L1_mm": 320.0, "L2_mm": 360.0,
+                    "section": {"type": "rect_solid", "a_mm": 20.0, "b_mm": 69.0}},
+           "slope_deg": 0.0, "layout": {"1": "camera", "2": "mass_spectrometer", "3": "robotic_arm"},
+           "gravity": {"environment": "moon"}, "dt_s": 0.1,
+           "gait": {"T_su_s": 1.0, "T_sw_s": 1.0, "a1": 0.75, "a2": 0.0625, "k_S": 0.5, "mu": 0.0}}
+    out = quadlab.simulate(doc)
+    fe = out["summary"]["first_exit"]
+    j = fe["sample_index"]
+    ts, ext = out["timeseries"], out["extensions"]["timeseries"]
+    acc_z = ts["com_acc_mm_s2"][-1][2] / 1e3
+    assert out["status"] == "fell" and fe["reason"] == "lift_off" and acc_z + 1.62 <= 0
+    assert fe["margin_mm"] is None and fe["zmp_mm"] is None
+    assert ts["sample_index"][-1] == j and ts["zmp_mm"][-1] is None and ts["margin_mm"][-1] is None
+    assert all(ext[k][-1] is None for k in ("zmp_slope_mm", "slip", "qp_contact_force_B_N", "mu_required"))
+    swing = ts["swing_leg"][-1]
+    tau = ext["actuator_torque_Nm"][-1]
+    assert all(np.isnan(tau[i]).all() != (i == swing - 1) for i in range(4))  # E4 null on support legs only
+    assert np.all(np.isfinite(ts["joint_torque_Nm"][-1]))  # the textbook torques are static: still defined

@@ -43,10 +43,15 @@ def opt(x: float | None, scale: float = 1.0) -> float | None:
 
 
 def nullable(values: np.ndarray, null: np.ndarray) -> np.ndarray:
-    """An array whose samples ``null`` are JSON null: an object array only when any is null."""
+    """A series whose samples ``null`` are JSON null as a whole (``null``, not ``[null, null, null]``).
+
+    Returns ``values`` itself unless a sample is null; then an object array of shape (n,) holding
+    each sample's row (or None).
+    """
     if not null.any():
         return values
-    out = values.astype(object)
+    out = np.empty(values.shape[0], dtype=object)
+    out[:] = list(values) if values.ndim > 1 else values
     out[null] = None
     return out
 

@@ -15,7 +15,9 @@ from quadlab.engine.result import MM, PHASES, decimate, invalid_input, nullable,
 from quadlab.engine.scoring import round_half_away, stability_points
 
 FK_TOL = 1e-9  # m, SPEC §4.12 / §8.1
-NULLABLE_FLAGS = ("slip", "qp_feasible", "unilateral_ok")  # E1 flags, null at a lift-off sample (§4.15)
+# E1 and E3 entries, null as a whole at a lift-off sample (§4.15); E4 nulls are per leg (NaN).
+NULLABLE_AT_LIFT_OFF = ("zmp_slope_mm", "margin_slope_plane_mm", "mu_required", "slip", "qp_feasible",
+                        "qp_contact_force_B_N", "unilateral_ok")
 
 
 def simulate(doc: Any) -> dict[str, Any]:
@@ -102,7 +104,7 @@ def run(design: Design) -> dict[str, Any]:
     ts["contact_force_B_N"] = f_B[rows]
     ts["contact_force_F_N"] = f_F[rows]
     ext_null = ext["timeseries"].pop("_null")[rows]
-    ext_ts = {key: nullable(value[rows], ext_null) if key in NULLABLE_FLAGS else value[rows]
+    ext_ts = {key: nullable(value[rows], ext_null) if key in NULLABLE_AT_LIFT_OFF else value[rows]
               for key, value in ext["timeseries"].items()}
     status = "fell" if fell else "completed"
     return {**base, "status": status, "timeseries": ts,
