@@ -29,6 +29,7 @@ const serve = existsSync(venvQuadlab)
 
 export default defineConfig({
   testDir: "e2e",
+  globalSetup: "./e2e/global-setup.ts",
   outputDir: "../artifacts/e2e/results",
   fullyParallel: false,
   workers: 1, // 2 cores: the server and one browser
