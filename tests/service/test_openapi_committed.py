@@ -1,0 +1,17 @@
+"""The front end's committed OpenAPI schema (web/openapi.json, from which web/src/api/schema.d.ts is
+generated) is the service's own: regenerate both when an endpoint changes."""
+import json
+from pathlib import Path
+
+import orjson
+
+from quadlab.service.openapi import schema
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_web_openapi_json_is_the_services_schema():
+    committed = json.loads((ROOT / "web" / "openapi.json").read_text())
+    assert orjson.loads(orjson.dumps(schema())) == committed, (
+        "web/openapi.json is stale: run `python -m quadlab.service.openapi > web/openapi.json` "
+        "and `npm run gen:api` in web/")
