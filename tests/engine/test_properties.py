@@ -141,6 +141,16 @@ def near_default_inputs(draw):
 
 
 # ------------------------------------------------------------------------------ checks
+def schema_errors(doc: dict) -> list:
+    """The deepest schema violations (the oneOf branch of a run document, not the invalid one)."""
+    out = []
+    for e in VALIDATOR.iter_errors(doc):
+        leaves = [c for c in e.context if c.validator != "required" or "errors" not in c.message]
+        leaves = sorted(leaves or [e], key=lambda c: len(list(c.absolute_path)), reverse=True)
+        out += [(list(c.absolute_path), c.message[:200]) for c in leaves[:4]]
+    return out
+
+
 def schema_view(doc: dict) -> dict:
     """The document with each time-series array cut to rows 0, middle and last (schema speed)."""
     view = dict(doc)
@@ -174,8 +184,8 @@ def check_document(inp: dict, out: dict) -> None:
     raw = quadlab.dumps(out)
     assert isinstance(raw, bytes)
     doc = orjson.loads(raw)  # orjson rejects NaN / Infinity tokens: none was written
-    errors = sorted(VALIDATOR.iter_errors(schema_view(doc)), key=lambda e: list(e.absolute_path))
-    assert not errors, [(list(e.absolute_path), e.message[:300]) for e in errors[:3]]
+    errors = schema_errors(schema_view(doc))
+    assert not errors, errors
 
     ts, ets = doc["timeseries"], doc["extensions"]["timeseries"]
     lengths = {k: len(v) for k, v in {**ts, **ets}.items()}
@@ -289,8 +299,8 @@ def test_random_valid_inputs_full_schema(inp):
     """The full document (no row cut) validates, on a coarser subset."""
     inp["timeseries_stride"] = max(inp["timeseries_stride"], 10)
     doc = orjson.loads(quadlab.dumps(quadlab.simulate(copy.deepcopy(inp))))
-    errors = list(VALIDATOR.iter_errors(doc))
-    assert not errors, [(list(e.absolute_path), e.message[:300]) for e in errors[:3]]
+    errors = schema_errors(doc)
+    assert not errors, errors
 
 
 # ------------------------------------------------------------------------------ invalid inputs
