@@ -403,8 +403,14 @@ def jacobian_torques(alpha, beta, f_F, L1, L2) -> np.ndarray:
     """
     f_F = np.asarray(f_F, dtype=float)
     _check_shape("f_F", f_F, (3,))
-    J = leg_jacobian(alpha, beta, L1, L2)
-    return np.einsum("...ij,...i->...j", J, f_F)
+    a = np.asarray(alpha, dtype=float)
+    ab = a + np.asarray(beta, dtype=float)
+    # J^T f written out: the y row of J is zero (the leg plane), so only f_x and f_z enter.
+    fx, fz = f_F[..., 0], f_F[..., 2]
+    knee_x, knee_z = L2 * np.cos(ab), L2 * np.sin(ab)
+    tau_beta = -knee_x * fx + knee_z * fz
+    tau_alpha = -(L1 * np.cos(a) + knee_x) * fx + (L1 * np.sin(a) + knee_z) * fz
+    return np.stack([tau_alpha, tau_beta], axis=-1)
 
 
 # SPEC §4.22 (swing leg in its swing) and §4.25 (every other leg)

@@ -194,24 +194,31 @@ def min_norm_forces(feet_B, active, p_c, F_req) -> np.ndarray:
     ndarray, shape (n, 4, 3)
         Forces [N]; zeros for the swing leg.
     """
-    w = active.astype(float)[..., None]                                     # (n, 4, 1)
-    m = w.sum(axis=1)                                                       # (n, 1)
+    w = active.astype(float)                                                # (n, 4)
+    m = w.sum(axis=1)                                                       # (n,)
     r = feet_B - p_c[:, None, :]
-    r_bar = (w * r).sum(axis=1) / m                                         # (n, 3)
-    d = (r - r_bar[:, None, :]) * w
+    r_bar = np.einsum("ni,nik->nk", w, r) / m[:, None]                      # (n, 3)
+    d = (r - r_bar[:, None, :]) * w[..., None]
     dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
     sxx, syy, szz = (dx * dx).sum(1), (dy * dy).sum(1), (dz * dz).sum(1)
     sxy, sxz, syz = (dx * dy).sum(1), (dx * dz).sum(1), (dy * dz).sum(1)
-    # J = [[syy+szz, −sxy, −sxz], [−sxy, sxx+szz, −syz], [−sxz, −syz, sxx+syy]], inverted by its adjugate
+    # J = [[a, e, f], [e, b, h], [f, h, c]] = Σ(‖d‖² I − d dᵀ), solved by its adjugate
     a, b, c = syy + szz, sxx + szz, sxx + syy
     e, f, h = -sxy, -sxz, -syz
-    adj = np.stack([np.stack([b * c - h * h, f * h - e * c, e * h - b * f], -1),
-                    np.stack([f * h - e * c, a * c - f * f, e * f - a * h], -1),
-                    np.stack([e * h - b * f, e * f - a * h, a * b - e * e], -1)], -2)
-    det = a * (b * c - h * h) - e * (e * c - h * f) + f * (e * h - b * f)
-    rhs = -np.cross(r_bar, F_req)
-    mu_vec = (adj @ rhs[..., None])[..., 0] / det[:, None]
-    f_i = F_req[:, None, :] / m[:, None] + np.cross(mu_vec[:, None, :], d)
+    A11, A12, A13 = b * c - h * h, f * h - e * c, e * h - b * f
+    A22, A23, A33 = a * c - f * f, e * f - a * h, a * b - e * e
+    det = a * A11 + e * A12 + f * A13
+    Fx, Fy, Fz = F_req[:, 0], F_req[:, 1], F_req[:, 2]
+    rx, ry, rz = r_bar[:, 0], r_bar[:, 1], r_bar[:, 2]
+    qx, qy, qz = -(ry * Fz - rz * Fy), -(rz * Fx - rx * Fz), -(rx * Fy - ry * Fx)  # −r̄ × F
+    ux = (A11 * qx + A12 * qy + A13 * qz) / det
+    uy = (A12 * qx + A22 * qy + A23 * qz) / det
+    uz = (A13 * qx + A23 * qy + A33 * qz) / det
+    f_i = np.empty_like(d)
+    f_i[..., 0] = (Fx / m)[:, None] + uy[:, None] * dz - uz[:, None] * dy
+    f_i[..., 1] = (Fy / m)[:, None] + uz[:, None] * dx - ux[:, None] * dz
+    f_i[..., 2] = (Fz / m)[:, None] + ux[:, None] * dy - uy[:, None] * dx
+    w = w[..., None]
     return f_i * w + 0.0  # no -0.0
 
 

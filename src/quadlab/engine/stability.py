@@ -7,23 +7,22 @@ import numpy as np
 from quadlab.engine.catalog import QUAD_ORDER
 
 
-def _polygon_edges() -> tuple[np.ndarray, np.ndarray]:
-    """Edge start and end legs (indices 0..3) for swing_leg = 0..4, four edges each.
+# The directed edges (leg indices 0..3) that bound any support polygon (SPEC §4.17 table): the
+# cyclic order 1 → 2 → 4 → 3 (counter-clockwise while the feet are uncrossed, SPEC §3.5) with the
+# swing leg removed. EDGE_USED[swing_leg] marks the edges of that polygon.
+EDGES = ((0, 1), (1, 3), (3, 2), (2, 0), (0, 3), (1, 2), (2, 1), (3, 0))
 
-    The polygon is the cyclic order 1 → 2 → 4 → 3 (counter-clockwise while the feet are uncrossed,
-    SPEC §3.5) with the swing leg removed; a triangle repeats its first edge.
-    """
-    starts, ends = [], []
+
+def _edges_used() -> np.ndarray:
+    used = np.zeros((5, len(EDGES)), dtype=bool)
     for swing in range(5):
         order = [i for i in QUAD_ORDER if i != swing - 1]
-        e = [(order[m], order[(m + 1) % len(order)]) for m in range(len(order))]
-        e += e[: 4 - len(e)]
-        starts.append([a for a, _ in e])
-        ends.append([b for _, b in e])
-    return np.array(starts), np.array(ends)
+        for m in range(len(order)):
+            used[swing, EDGES.index((order[m], order[(m + 1) % len(order)]))] = True
+    return used
 
 
-EDGE_START, EDGE_END = _polygon_edges()
+EDGE_USED = _edges_used()
 
 
 def zmp(p_c: np.ndarray, p_c_dd: np.ndarray, g: float) -> tuple[np.ndarray, np.ndarray]:
@@ -70,13 +69,14 @@ def support_margin(feet_xy: np.ndarray, swing_leg: np.ndarray, point_xy: np.ndar
     ndarray, shape (n,)
         σ [m]: positive inside, the most negative signed edge distance outside.
     """
-    n = np.arange(feet_xy.shape[0])[:, None]
-    A = feet_xy[n, EDGE_START[swing_leg]]
-    B = feet_xy[n, EDGE_END[swing_leg]]
-    E = B - A
-    d = (E[..., 0] * (point_xy[:, None, 1] - A[..., 1])
-         - (point_xy[:, None, 0] - A[..., 0]) * E[..., 1]) / np.hypot(E[..., 0], E[..., 1])
-    return d.min(axis=1)
+    x, y = feet_xy[..., 0], feet_xy[..., 1]
+    px, py = point_xy[:, 0], point_xy[:, 1]
+    d = np.empty((feet_xy.shape[0], len(EDGES)))
+    for e, (a, b) in enumerate(EDGES[:6]):  # the last two are the reverses of edges 4 and 5
+        ex, ey = x[:, b] - x[:, a], y[:, b] - y[:, a]
+        d[:, e] = (ex * (py - y[:, a]) - (px - x[:, a]) * ey) / np.hypot(ex, ey)
+    d[:, 6], d[:, 7] = -d[:, 5], -d[:, 4]
+    return np.where(EDGE_USED[swing_leg], d, np.inf).min(axis=1)
 
 
 def inside_by_cross_products(feet_xy: np.ndarray, swing_leg: np.ndarray, point_xy: np.ndarray) -> np.ndarray:
@@ -84,11 +84,10 @@ def inside_by_cross_products(feet_xy: np.ndarray, swing_leg: np.ndarray, point_x
 
     Shapes as :func:`support_margin`; returns ndarray, shape (n,) bool.
     """
-    n = np.arange(feet_xy.shape[0])[:, None]
-    v_a = feet_xy[n, EDGE_START[swing_leg]] - point_xy[:, None, :]
-    v_b = feet_xy[n, EDGE_END[swing_leg]] - point_xy[:, None, :]
-    c = v_a[..., 0] * v_b[..., 1] - v_a[..., 1] * v_b[..., 0]
-    return (c > 0).all(axis=1) | (c < 0).all(axis=1)
+    v = feet_xy - point_xy[:, None, :]
+    c = np.stack([v[:, a, 0] * v[:, b, 1] - v[:, a, 1] * v[:, b, 0] for a, b in EDGES], axis=1)
+    used = EDGE_USED[swing_leg]
+    return np.all((c > 0) | ~used, axis=1) | np.all((c < 0) | ~used, axis=1)
 
 
 def incircle_radius(triangle_xy: np.ndarray) -> np.ndarray:
