@@ -398,8 +398,15 @@ def mutation(draw, doc):
         doc["gravity"] = {"environment": "custom"} if g is None else {"environment": "custom", "g_mps2": g}
         return doc, "E_GRAVITY", "gravity.g_mps2"
     gait = doc.setdefault("gait", {})
+
+    def number(d: dict, key: str, lo: float, hi: float, default: float) -> float:
+        """An earlier mutation may have spoilt a field: fall back to its default."""
+        v = d.get(key, default)
+        ok = isinstance(v, (int, float)) and not isinstance(v, bool) and lo <= v <= hi
+        return float(v) if ok else default
+
     if kind == "T_s":
-        T = 4 * (gait.get("T_su_s", 10.0) + gait.get("T_sw_s", 10.0))
+        T = 4 * (number(gait, "T_su_s", 1, 60, 10.0) + number(gait, "T_sw_s", 1, 60, 10.0))
         gait["T_s"] = T + draw(st.sampled_from([-1.0, 0.5, 1e-6, 10.0]))
         return doc, "E_TIMING", "gait.T_s"
     if kind == "a1a2":
@@ -412,8 +419,8 @@ def mutation(draw, doc):
         gait.pop("T_s", None)
         doc["dt_s"] = draw(st.sampled_from([0.03, 0.07, 0.011, 0.0999]))
         return doc, "E_TIMING", "dt_s"
-    L1 = doc["legs"]["L1_mm"]
-    L2 = doc["legs"]["L2_mm"]
+    L1 = number(doc["legs"], "L1_mm", 320, 420, 380.0)
+    L2 = number(doc["legs"], "L2_mm", 360, 480, 420.0)
     if kind == "H":
         gait["H_mm"] = draw(st.one_of(fl(1.0, 0.249 * (L1 + L2)), fl(0.901 * (L1 + L2), 3000)))
         return doc, "E_RANGE", "gait.H_mm"
