@@ -336,7 +336,8 @@ def fake_serve(monkeypatch):
     import quadlab.service.server as server
 
     calls = []
-    monkeypatch.setattr(server, "serve", lambda host, port, database_url: calls.append((host, port, database_url)))
+    monkeypatch.setattr(server, "serve", lambda host, port, database_url, workers:
+                        calls.append((host, port, database_url) + ((workers,) if workers != 2 else ())))
     return calls
 
 
@@ -352,7 +353,10 @@ def test_serve_environment_and_options(fake_serve, monkeypatch, capsys):
     monkeypatch.setenv("DATABASE_URL", "sqlite:///tmp/x.db")
     assert run(["serve"], capsys)[0] == 0
     assert run(["serve", "--host", "0.0.0.0", "--port", "8001", "--database", "postgresql://db/q"], capsys)[0] == 0
-    assert fake_serve == [("127.0.0.1", 9123, "sqlite:///tmp/x.db"), ("0.0.0.0", 8001, "postgresql://db/q")]
+    assert run(["serve", "--workers", "1"], capsys)[0] == 0
+    assert fake_serve == [("127.0.0.1", 9123, "sqlite:///tmp/x.db"), ("0.0.0.0", 8001, "postgresql://db/q"),
+                          ("127.0.0.1", 9123, "sqlite:///tmp/x.db", 1)]
+    assert run(["serve", "--workers", "0"], capsys)[0] == 2
 
 
 def test_serve_bad_port(fake_serve, monkeypatch, capsys):

@@ -11,7 +11,7 @@ Commands
     language; the default is ``zh`` (zh-CN), the platform's default language.
 ``quadlab example N``
     Prints the input document of SPEC §7's example N (1, 2 or 3) as JSON.
-``quadlab serve [--host H] [--port P] [--database URL]``
+``quadlab serve [--host H] [--port P] [--database URL] [--workers N]``
     Starts the web platform (``quadlab.service.server.serve``); the port defaults to ``$PORT`` or
     8000, the database to ``$DATABASE_URL`` or the service's own default.
 
@@ -484,7 +484,9 @@ def _cmd_serve(args: argparse.Namespace) -> int:
         from quadlab.service.server import serve
     except ImportError as exc:
         raise _Fail(f"quadlab: the web service is not available ({exc})", status=1) from None
-    serve(host=args.host, port=port, database_url=database)
+    if args.workers < 1:
+        raise _Fail(f"quadlab: --workers must be at least 1, got {args.workers}")
+    serve(host=args.host, port=port, database_url=database, workers=args.workers)
     return 0
 
 
@@ -516,6 +518,8 @@ def _parser() -> argparse.ArgumentParser:
     sv.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1)")
     sv.add_argument("--port", type=int, default=None, help="port (default $PORT or 8000)")
     sv.add_argument("--database", metavar="URL", default=None, help="database URL (default $DATABASE_URL)")
+    sv.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
+                    help="server processes (default: 2, or 1 on a one-core machine); the engine is CPU-bound")
     sv.set_defaults(func=_cmd_serve)
     return p
 
