@@ -140,3 +140,35 @@ describe("double clicks", () => {
     expect(state.steps.current).toBe("gait");
   });
 });
+
+describe("a finished attempt", () => {
+  it("goes on from the result step to the report without saving step 12 again", async () => {
+    // the server refuses any save of a finished attempt, as it does in production
+    mockFetch((url, init) =>
+      init.method === "PUT"
+        ? { status: 409, body: { errors: [{ code: "E_FINISHED", field: "attempt", message: "实验已结束", message_en: "the attempt is finished" }] } }
+        : { status: 404, body: {} },
+    );
+    state.attempt = { id: "a1", token: "tok" };
+    let s = initialStepState();
+    for (let i = 0; i < 11; i++) s = advance(s);
+    state.steps = { ...s, runStatus: "completed" };
+    expect(state.steps.current).toBe("result");
+    state.finished = { grade: 80, quiz_points: 40, stability_points: 40 } as never;
+    await saveAndNext();
+    expect(calls).toEqual([]);
+    expect(state.error).toBeNull();
+    expect(state.steps.current).toBe("report");
+  });
+
+  it("still saves step 12 when the attempt is not finished (and then finishes it)", async () => {
+    mockFetch((url) => (url.endsWith("/finish") ? { status: 200, body: { grade: 80 } } : { status: 200, body: { number: 12 } }));
+    state.attempt = { id: "a1", token: "tok" };
+    let s = initialStepState();
+    for (let i = 0; i < 11; i++) s = advance(s);
+    state.steps = { ...s, runStatus: "completed" };
+    await saveAndNext();
+    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual(["PUT /api/attempts/a1/steps/12", "POST /api/attempts/a1/finish"]);
+    expect(state.steps.current).toBe("report");
+  });
+});

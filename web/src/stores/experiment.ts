@@ -174,7 +174,8 @@ export async function saveAndNext(): Promise<void> {
 async function saveAndNextOnce(step: StepId): Promise<void> {
   const ok = await withBusy("save", async () => {
     if (step === "intro") await ensureAttempt();
-    if (state.attempt) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
+    // a finished attempt refuses every save (E_FINISHED): what it recorded stands, the student goes on
+    if (state.attempt && !state.finished) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
     if (step === "gait") return simulatePreview();
     if (step === "kinematics") return recordRun();
     if (step === "result" && state.attempt && !state.finished) {
