@@ -41,5 +41,6 @@ if (code.value) void load();
       <button type="button" data-testid="btn-load-design" @click="load">{{ $t("intro.load") }}</button>
       <span v-if="loaded" data-testid="design-loaded">{{ $t("intro.loaded", { code: loaded }) }}</span>
     </div>
+    <p class="muted"><a :href="$i18n.locale === 'en' ? '/?teacher&lang=en' : '/?teacher'" data-testid="teacher-link">{{ $t("teacher.link") }}</a></p>
   </section>
 </template>
