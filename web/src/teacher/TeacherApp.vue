@@ -169,12 +169,12 @@ function openCreated() {
         <small v-if="createError" class="error" role="alert" data-testid="teacher-create-error">{{ bi(createError) }}</small>
       </form>
       <div v-if="created" class="live created" data-testid="teacher-created">
-        <strong>{{ $t("teacher.create.done") }}: {{ created.name }}</strong>
+        <strong>{{ $t("teacher.create.done") }}{{ $t("teacher.colon") }}{{ created.name }}</strong>
         <p>
-          {{ $t("teacher.create.code") }}: <code class="big" data-testid="teacher-class-code">{{ created.code }}</code>
+          {{ $t("teacher.create.code") }}{{ $t("teacher.colon") }}<code class="big" data-testid="teacher-class-code">{{ created.code }}</code>
         </p>
         <p>
-          {{ $t("teacher.create.token") }}: <code data-testid="teacher-token">{{ created.teacher_token }}</code>
+          {{ $t("teacher.create.token") }}{{ $t("teacher.colon") }}<code data-testid="teacher-token">{{ created.teacher_token }}</code>
         </p>
         <p class="banner" data-testid="teacher-token-note">{{ $t("teacher.create.secret") }}</p>
         <button type="button" data-testid="teacher-btn-open-created" @click="openCreated">{{ $t("teacher.create.open") }}</button>

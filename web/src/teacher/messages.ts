@@ -9,6 +9,7 @@ const zhCN = {
     subtitle: "创建班级、查看学生成绩",
     toStudent: "学生实验",
     link: "教师入口",
+    colon: "：",
     create: {
       heading: "创建班级",
       name: "班级名称",
@@ -72,6 +73,7 @@ const en: typeof zhCN = {
     subtitle: "Create a class, see the students' results",
     toStudent: "Student experiment",
     link: "Teacher",
+    colon: ": ",
     create: {
       heading: "Create a class",
       name: "Class name",
