@@ -170,8 +170,12 @@ def schema_view(doc: dict) -> dict:
 
 
 def as_float(x) -> np.ndarray:
-    """JSON lists (None allowed) as a float array with NaN for null."""
-    return np.array(x, dtype=float)
+    """JSON lists (None allowed, also for a whole row) as a float array with NaN for null."""
+    try:
+        return np.array(x, dtype=float)
+    except (ValueError, TypeError):  # a null row among vector rows (SPEC §6.3 lift-off sample)
+        shape = next(np.shape(r) for r in x if r is not None)
+        return np.array([np.full(shape, np.nan) if r is None else np.array(r, dtype=float) for r in x])
 
 
 NULLABLE_AT_LIFT_OFF = {"zmp_mm", "margin_mm"}
