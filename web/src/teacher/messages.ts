@@ -108,7 +108,7 @@ const en: typeof zhCN = {
       refresh: "Refresh",
       forbidden: "This token is not this class's: the results cannot be shown.",
       notFound: "There is no class with the code {code}",
-      classInfo: "{name} (teacher: {teacher}), {n} attempts",
+      classInfo: "{name} (teacher: {teacher}), attempts: {n}",
       empty: "No student has started an attempt with this class code yet.",
       student: "Name",
       number: "Student number",
