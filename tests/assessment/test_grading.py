@@ -9,7 +9,7 @@ from hypothesis import strategies as st
 
 from quadlab.assessment import BY_ID, grade, tolerance
 
-NUM = BY_ID["m_body"]
+NUM = BY_ID["m_body_wider"]
 CHOICE = BY_ID["zmp_formula"]
 
 

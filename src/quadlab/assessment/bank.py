@@ -1,7 +1,11 @@
 """The question bank (SPEC §4.26, issue #3): formula choice and numeric fill-in.
 
-Every numeric reference value is read from the ENGINE's result document of the student's own
-design (``quadlab.simulate``) or computed by an engine function; nothing is re-derived here.
+Every numeric question asks a quantity that no response and no screen shows before that question
+is submitted (docs/decisions.md item 19): a what-if on the student's own design or a quantity at
+inputs printed in the prompt. Its reference value is computed by the ENGINE (``quadlab.simulate``
+on a modified copy, ``mass_properties``, ``gait.plan``/``initial_pose``, ``inverse_kinematics``,
+``stability.zmp``/``support_margin``/``incircle_radius``/``s_bar``, ``dynamics.contact_forces``/
+``jacobian_torques``/``swing_torques``) from the student's design; nothing is re-derived here.
 Choice questions list the correct formula first; the order shown to a student is shuffled by
 :func:`quadlab.assessment.selection.option_order`. Distractors are the guide's misprints of the
 SPEC errata wherever one exists.
@@ -70,10 +74,6 @@ def _summary(doc: dict) -> dict:
     return doc["summary"]
 
 
-def _stage1(doc: dict) -> dict:
-    return doc["summary"]["stages"][0]
-
-
 def _sample(doc: dict, key: str, j: int) -> np.ndarray:
     """Value of ``timeseries[key]`` at sample index j (stride-independent)."""
     ts = doc.get("timeseries") or {}
@@ -94,14 +94,177 @@ def _n(doc: dict, key: str) -> int:
     return int(round(inp["gait"][key] / inp["dt_s"]))
 
 
-def _ik_beta_stage1_deg(doc: dict) -> float:
-    """β of the stage-1 swing leg at the body target, by the engine's IK (SPEC §4.11)."""
+# --- what-ifs on the student's design, computed by the engine -----------------------------------
+# Every numeric question asks a quantity that is in no response and on no screen before its
+# submission (docs/decisions.md item 19): a what-if on the student's design, or a quantity at
+# inputs printed in the question. The values come from the engine's own functions.
+
+MM = 1000.0
+
+
+def _design(doc: dict):
+    """The student's validated design (SI) from the result document's normalised input."""
+    from quadlab.engine.inputs import validate
+
+    design = validate(doc["input"])
+    if isinstance(design, list):
+        raise KeyUnavailable("the design of this result is not valid")
+    return design
+
+
+def _mass(doc: dict, **changes):
+    """Engine mass properties of the student's design with ``changes`` (SI) applied."""
+    from dataclasses import replace
+
+    from quadlab.engine.mass import mass_properties
+
+    return mass_properties(replace(_design(doc), **changes))
+
+
+def _doubled_instruments(doc: dict):
+    d = _design(doc)
+    return _mass(doc, cell_mass=2.0 * d.cell_mass)
+
+
+def _com_z_level(doc: dict) -> float:
+    """z_c(0) [mm] of the student's robot standing on level ground (θ = 0), by quadlab.simulate."""
+    import quadlab
+
+    inp = dict(doc["input"], slope_deg=0.0, timeseries_stride=1)
+    res = quadlab.simulate(inp)
+    if res["status"] == "invalid_input":
+        raise KeyUnavailable("the level-ground copy of the design is not valid")
+    return _num(res["summary"]["initial"]["com_mm"][2])
+
+
+def _initial_pose_2theta(doc: dict):
+    """O(0), P_i(0) [m] of the student's robot on a slope of twice its angle (engine, SPEC §4.3)."""
+    from quadlab.engine.gait import initial_pose
+
+    d = _design(doc)
+    return initial_pose(d.l, d.w, d.L1, d.L2, 2.0 * d.theta)
+
+
+def _plan_lower_H(doc: dict):
+    """The engine's plan with the body height H lowered by 50 mm."""
+    from quadlab.engine.gait import plan
+
+    d = _design(doc)
+    return plan(d.l, d.w, d.L1, d.L2, d.theta, d.H - 0.05, d.k_S)
+
+
+# the hip–foot vector of the IK questions, as fractions of L1 + L2 (printed in the prompts)
+IK_VECTOR = (0.1, -0.7)
+
+
+def _ik_given(doc: dict) -> tuple[float, float]:
+    """(α, β) [deg] by the engine's IK at ^F QP = (0.1, 0, −0.7)(L1 + L2)."""
     from quadlab.engine.kinematics import inverse_kinematics
 
-    x, _, z = (float(c) / 1000.0 for c in _stage1(doc)["swing_hip_foot_F_mm"])
-    legs = doc["input"]["legs"]
-    _, beta = inverse_kinematics(np.asarray(x), np.asarray(z), legs["L1_mm"] / 1000.0, legs["L2_mm"] / 1000.0)
-    return float(np.degrees(beta))
+    d = _design(doc)
+    reach = d.L1 + d.L2
+    a, b = inverse_kinematics(np.asarray(IK_VECTOR[0] * reach), np.asarray(IK_VECTOR[1] * reach), d.L1, d.L2)
+    return float(np.degrees(a)), float(np.degrees(b))
+
+
+def _second_difference(doc: dict, key: str, j: int, comp: int, order: int) -> float:
+    """First (order 1) or second (order 2) central difference of ``timeseries[key]`` at sample j."""
+    from quadlab.engine.gait import central_differences
+
+    x = np.array([_sample(doc, key, k)[comp] for k in (j - 1, j, j + 1)])
+    dt = float(doc["input"]["dt_s"])
+    v, a = central_differences(x, dt)
+    return float((v if order == 1 else a)[0])
+
+
+def _zmp_x_2g(doc: dict) -> float:
+    """x_z [mm] at sample ⌊n_su/4⌋ with the student's p_c, p̈_c and twice the gravity (engine §4.15)."""
+    from quadlab.engine.stability import zmp
+
+    j = _n(doc, "T_su_s") // 4
+    p_c = _sample(doc, "com_mm", j) / MM
+    p_dd = _sample(doc, "com_acc_mm_s2", j) / MM
+    p_z, _ = zmp(p_c[None], p_dd[None], 2.0 * float(doc["summary"]["gravity_mps2"]))
+    return float(p_z[0, 0] * MM)
+
+
+def _initial_feet(doc: dict) -> np.ndarray:
+    return np.asarray(doc["summary"]["initial"]["foot_mm"], dtype=float) / MM
+
+
+def _incircle_front_mid(doc: dict) -> float:
+    """Incircle radius [mm] of the triangle P1(0), P3(0), midpoint of P2(0)P4(0) (engine §4.5)."""
+    from quadlab.engine.stability import incircle_radius
+
+    P = _initial_feet(doc)[:, :2]
+    return float(incircle_radius(np.stack([P[0], P[2], 0.5 * (P[1] + P[3])])) * MM)
+
+
+def _margin_lift3(doc: dict) -> float:
+    """σ(0) [mm] of p_c(0) if leg 3 were lifted at t = 0 (triangle P1 P2 P4), engine §4.17."""
+    from quadlab.engine.stability import support_margin
+
+    pc = np.asarray(doc["summary"]["initial"]["com_mm"], dtype=float)[:2] / MM
+    return float(support_margin(_initial_feet(doc)[None, :, :2], np.array([3]), pc[None])[0] * MM)
+
+
+def _s_bar_r_plus_50(doc: dict) -> float:
+    """s̄ with every incircle radius r_k 50 mm larger (engine §4.19, the student's phase means)."""
+    from quadlab.engine.stability import s_bar
+
+    if _summary(doc)["s_bar"] is None:
+        raise KeyUnavailable("the walk did not complete")
+    st = _summary(doc)["stages"]
+    return float(s_bar(np.array([_num(s["mean_margin_support_mm"]) for s in st]),
+                       np.array([_num(s["mean_margin_swing_mm"]) for s in st]),
+                       np.array([s["incircle_radius_mm"] + 50.0 for s in st])))
+
+
+def _three_foot_t0(doc: dict):
+    """Contact forces ^B f_i [N], shape (4, 3), at t = 0 if leg 3 were lifted (engine §4.24)."""
+    from quadlab.engine.dynamics import contact_forces, friction_ratio
+
+    d = _design(doc)
+    M = _mass(doc).M_tot
+    pc = np.asarray(doc["summary"]["initial"]["com_mm"], dtype=float) / MM
+    f = contact_forces(_initial_feet(doc)[None], np.array([3]), pc[None], M, d.g, friction_ratio(d.mu, d.theta))
+    return f[0]
+
+
+def _tau_hip1_three_foot(doc: dict) -> float:
+    """Leg-1 hip torque [N·m] = (J^T ^F f_1)_1 for the forces of :func:`_three_foot_t0` (engine §4.25)."""
+    from quadlab.engine.dynamics import force_in_F, jacobian_torques
+
+    d = _design(doc)
+    f_F = force_in_F(_three_foot_t0(doc)[None], np.array([d.theta]))[0]
+    a, b = (np.radians(np.asarray(doc["summary"]["initial"][k][0], dtype=float)) for k in ("alpha_deg", "beta_deg"))
+    return float(jacobian_torques(a, b, f_F[0], d.L1, d.L2)[0])
+
+
+# the swing-leg state of the Lagrange and kinetic-energy questions (printed in the prompts)
+SWING_STATE = dict(alpha=np.radians(30.0), beta=np.radians(-60.0), alpha_d=0.5, beta_d=0.0)
+KE_STATE = dict(beta=np.radians(-90.0), alpha_d=1.0, beta_d=-1.0)
+
+
+def _swing_tau(doc: dict, k: int) -> float:
+    from quadlab.engine.dynamics import swing_torques
+
+    d, mp = _design(doc), _mass(doc)
+    s = SWING_STATE
+    tau = swing_torques(s["alpha"], s["beta"], s["alpha_d"], s["beta_d"], 0.0, 0.0, mp.m1, mp.m2, d.L1, d.L2, d.g)
+    return float(np.asarray(tau)[..., k])
+
+
+def _swing_kinetic_energy(doc: dict) -> float:
+    """K = ½ q̇ᵀ M(q) q̇ [J] with M(q) the engine's Lagrange mass matrix (unit accelerations, g = 0)."""
+    from quadlab.engine.dynamics import swing_torques
+
+    d, mp = _design(doc), _mass(doc)
+    b = KE_STATE["beta"]
+    M = np.column_stack([np.asarray(swing_torques(0.0, b, 0.0, 0.0, *acc, mp.m1, mp.m2, d.L1, d.L2, 0.0), dtype=float)
+                         for acc in ((1.0, 0.0), (0.0, 1.0))])
+    qd = np.array([KE_STATE["alpha_d"], KE_STATE["beta_d"]])
+    return float(0.5 * qd @ M @ qd)
 
 
 # --- the bank ----------------------------------------------------------------------------------
@@ -118,46 +281,41 @@ def _choice(id, kp, step, zh, en, options, recommended=None):
 
 BANK: tuple[Question, ...] = (
     # ---- step 7: masses and centre of mass --------------------------------------------------
-    _numeric("m_body", "com", "masses",
-             "计算你的机架板质量 $m_{body}$（单位 kg）。",
-             "Compute the mass $m_{body}$ of your frame plate (in kg).",
-             "kg", r"m_{body}=\rho_1\,l\,w\,d",
-             lambda d: _num(_summary(d)["masses_kg"]["frame_plate"]), recommended=1),
-    _numeric("A_s", "com", "masses",
-             "计算你所选腿截面的面积 $A_s$（单位 mm²）。",
-             "Compute the area $A_s$ of your leg cross-section (in mm²).",
-             "mm²", r"A_s\ \text{(SPEC §2.5, e.g. } ab \text{ or } \tfrac{\pi}{4}(D_1^2-D_2^2))",
-             lambda d: _num(_summary(d)["leg_section_area_mm2"]), recommended=2),
-    _numeric("m_thigh", "com", "masses",
-             "计算一根大腿连杆的质量 $m_1$（单位 kg）。",
-             "Compute the mass $m_1$ of one thigh link (in kg).",
-             "kg", r"m_1=\rho_2 A_s L_1",
-             lambda d: _num(_summary(d)["masses_kg"]["thigh"]), recommended=2),
-    _numeric("m_shank", "com", "masses",
-             "计算一根小腿连杆的质量 $m_2$（单位 kg）。",
-             "Compute the mass $m_2$ of one shank link (in kg).",
-             "kg", r"m_2=\rho_2 A_s L_2",
-             lambda d: _num(_summary(d)["masses_kg"]["shank"])),
-    _numeric("p_G_x", "com", "masses",
-             "计算装载仪器后机架质心在 ΣF 中的坐标 ${}^Fx_G$（单位 mm）。",
-             "Compute the x coordinate ${}^Fx_G$ of the loaded frame's centre of mass in ΣF (in mm).",
-             "mm", r"{}^F\mathbf p_G=\frac{\sum_j m_j\,{}^F\mathbf p_j}{m_G}",
-             lambda d: _num(_summary(d)["frame_com_F_mm"][0]), recommended=3),
-    _numeric("p_G_y", "com", "masses",
-             "计算装载仪器后机架质心在 ΣF 中的坐标 ${}^Fy_G$（单位 mm）。",
-             "Compute the y coordinate ${}^Fy_G$ of the loaded frame's centre of mass in ΣF (in mm).",
-             "mm", r"{}^F\mathbf p_G=\frac{\sum_j m_j\,{}^F\mathbf p_j}{m_G}",
-             lambda d: _num(_summary(d)["frame_com_F_mm"][1])),
-    _numeric("M_tot", "com", "masses",
-             "计算机器人的总质量 $M_{tot}$（单位 kg）。",
-             "Compute the total mass $M_{tot}$ of the robot (in kg).",
-             "kg", r"M_{tot}=m_G+4(m_1+m_2)",
-             lambda d: _num(_summary(d)["masses_kg"]["total"]), recommended=4),
-    _numeric("com_z_0", "com", "masses",
-             "计算初始位姿下整机质心的高度 $z_c(0)$（ΣB，单位 mm）。",
-             "Compute the height $z_c(0)$ of the whole-body centre of mass in the initial pose (ΣB, in mm).",
+    _numeric("m_body_wider", "com", "masses",
+             "若机架板的材料、长度和厚度不变，宽度增加 100 mm，其质量 $m_{body}'$ 是多少（单位 kg）？",
+             "If your frame plate kept its material, length and thickness but were 100 mm wider, what would its "
+             "mass $m_{body}'$ be (in kg)?",
+             "kg", r"m_{body}'=\rho_1\,l\,(w+0.1\ \text{m})\,d",
+             lambda d: _mass(d, w=_design(d).w + 0.1).m_body, recommended=1),
+    _numeric("m_thigh_longer", "com", "masses",
+             "若你的大腿连杆（截面与材料不变）长 $L_1+37$ mm，其质量 $m_1'$ 是多少（单位 kg）？",
+             "If your thigh link (same section and material) were $L_1+37$ mm long, what would its mass $m_1'$ be (in kg)?",
+             "kg", r"m_1'=\rho_2 A_s (L_1+0.037\ \text{m})",
+             lambda d: _mass(d, L1=_design(d).L1 + 0.037).m1, recommended=2),
+    _numeric("M_tot_denser_legs", "com", "masses",
+             "若你的腿（截面、长度不变）用密度为现材料两倍的材料制成，机器人的总质量 $M_{tot}'$ 是多少（单位 kg）？",
+             "If your legs (same section and lengths) were made of a material twice as dense as yours, what would "
+             "the robot's total mass $M_{tot}'$ be (in kg)?",
+             "kg", r"M_{tot}'=m_G+4\cdot2\rho_2A_s(L_1+L_2)",
+             lambda d: _mass(d, rho2=2.0 * _design(d).rho2).M_tot, recommended=4),
+    _numeric("p_G_x_doubled", "com", "masses",
+             "若你放置的每台仪器质量都加倍（位置不变），装载机架质心 ${}^Fx_G'$ 是多少（ΣF，单位 mm）？",
+             "If every instrument you placed were twice as heavy (same cells), what would the loaded frame's "
+             "${}^Fx_G'$ be (ΣF, in mm)?",
+             "mm", r"{}^Fx_G'=\frac{\sum_j 2m_j\,{}^Fx_j}{m_{body}+\sum_j 2m_j}",
+             lambda d: float(_doubled_instruments(d).p_G_F[0] * MM), recommended=3),
+    _numeric("m_G_doubled", "com", "masses",
+             "若你放置的每台仪器质量都加倍，装载机架的质量 $m_G'$ 是多少（单位 kg）？",
+             "If every instrument you placed were twice as heavy, what would the loaded frame's mass $m_G'$ be (in kg)?",
+             "kg", r"m_G'=m_{body}+\sum_j 2m_j",
+             lambda d: _doubled_instruments(d).m_G),
+    _numeric("com_z_level", "com", "masses",
+             "若你的机器人以初始位姿（$\\alpha=45^\\circ$，$\\beta=-90^\\circ$）站在水平地面上（$\\theta=0$），"
+             "整机质心高度 $z_c(0)$ 是多少（单位 mm）？",
+             "If your robot stood in the initial pose ($\\alpha=45^\\circ$, $\\beta=-90^\\circ$) on level ground "
+             "($\\theta=0$), what would the height $z_c(0)$ of its centre of mass be (in mm)?",
              "mm", r"\mathbf p_c=\frac{m_G\mathbf p_G+m_1\sum_i\mathbf p_{L1,i}+m_2\sum_i\mathbf p_{L2,i}}{M_{tot}}",
-             lambda d: _num(_summary(d)["initial"]["com_mm"][2])),
+             _com_z_level),
     _choice("m_G_formula", "com", "masses",
             "装载仪器后机架的质量 $m_G$ 为：",
             "The mass $m_G$ of the loaded frame is:",
@@ -174,6 +332,54 @@ BANK: tuple[Question, ...] = (
              r"{}^F\mathbf p_G=\frac{\sum_j m_j\,{}^F\mathbf p_j}{M_{tot}}")),
 
     # ---- step 8: kinematics ------------------------------------------------------------------
+    _numeric("O0_x_2theta", "transforms", "kinematics",
+             "若坡角是你所选坡角的两倍（$2\\theta$），初始位姿的机身中心 $\\mathbf O(0)$ 的 $x$ 坐标是多少（ΣB，单位 mm）？",
+             "On a slope of twice your angle ($2\\theta$), what would the x coordinate of the initial body centre "
+             "$\\mathbf O(0)$ be (ΣB, in mm)?",
+             "mm", r"\mathbf O(0)=\mathrm{Rot}(Y,-2\theta)[0,0,h_0]^T=(-h_0\sin2\theta,0,h_0\cos2\theta)",
+             lambda d: float(_initial_pose_2theta(d)[0][0] * MM), recommended=6),
+    _numeric("O0_z_2theta", "transforms", "kinematics",
+             "若坡角是你所选坡角的两倍（$2\\theta$），初始位姿的机身中心 $\\mathbf O(0)$ 的 $z$ 坐标是多少（ΣB，单位 mm）？",
+             "On a slope of twice your angle ($2\\theta$), what would the z coordinate of the initial body centre "
+             "$\\mathbf O(0)$ be (ΣB, in mm)?",
+             "mm", r"\mathbf O(0)=(-h_0\sin2\theta,0,h_0\cos2\theta),\ h_0=\tfrac{L_1+L_2}{\sqrt2}",
+             lambda d: float(_initial_pose_2theta(d)[0][2] * MM), recommended=6),
+    _numeric("foot1_z_2theta", "transforms", "kinematics",
+             "若坡角为 $2\\theta$，初始位姿下左前足 $P_1(0)$ 的 $z$ 坐标是多少（ΣB，单位 mm）？",
+             "On a slope of angle $2\\theta$, what would the z coordinate of the front-left foot $P_1(0)$ in the "
+             "initial pose be (ΣB, in mm)?",
+             "mm", r"\mathbf P_1(0)=\mathrm{Rot}(Y,-2\theta)\big(\tfrac l2-L_1\sin\alpha_0-L_2\sin(\alpha_0+\beta_0),\tfrac w2,0\big)^T",
+             lambda d: float(_initial_pose_2theta(d)[1][0, 2] * MM)),
+    _numeric("z_OD1_lower", "transforms", "kinematics",
+             "若机身高度 $H$ 降低 50 mm，第 1 阶段（BL）机身目标点的高度 $z_{OD}$ 是多少（ΣB，单位 mm）？",
+             "If the body height $H$ were 50 mm lower, what would the height $z_{OD}$ of the stage-1 (BL) body "
+             "target be (ΣB, in mm)?",
+             "mm", r"z_{OD}=x_{OD}\tan\theta+\frac{H-0.05\ \text{m}}{\cos\theta}",
+             lambda d: float(_plan_lower_H(d).O_D[0, 2] * MM), recommended=7),
+    _numeric("S_max1_lower", "transforms", "kinematics",
+             "若机身高度 $H$ 降低 50 mm，第 1 阶段摆动腿（左后腿）的最大步长 $S_{max}$ 是多少（单位 mm）？",
+             "If the body height $H$ were 50 mm lower, what would the maximum step length $S_{max}$ of the stage-1 "
+             "swing leg (back left) be (in mm)?",
+             "mm", r"S_{max}=\sqrt{(L_1+L_2)^2-z_F^2}-x_F",
+             lambda d: float(_plan_lower_H(d).s_max[0] * MM), recommended=8),
+    _numeric("ik_beta_given", "transforms", "kinematics",
+             "对你的腿，髋–足向量 ${}^F\\mathbf{QP}=(0.1(L_1+L_2),\\,0,\\,-0.7(L_1+L_2))$ 时，逆运动学给出的膝关节角 $\\beta$ 是多少（单位 °）？",
+             "For your legs, what knee angle $\\beta$ does inverse kinematics give for the hip-to-foot vector "
+             "${}^F\\mathbf{QP}=(0.1(L_1+L_2),\\,0,\\,-0.7(L_1+L_2))$ (in °)?",
+             "°", r"\beta=-\arccos\frac{x^2+z^2-L_1^2-L_2^2}{2L_1L_2}",
+             lambda d: _ik_given(d)[1], recommended=9),
+    _numeric("ik_alpha_given", "transforms", "kinematics",
+             "对你的腿，髋–足向量 ${}^F\\mathbf{QP}=(0.1(L_1+L_2),\\,0,\\,-0.7(L_1+L_2))$ 时，髋关节角 $\\alpha$ 是多少（单位 °）？",
+             "For your legs, what hip angle $\\alpha$ goes with the hip-to-foot vector "
+             "${}^F\\mathbf{QP}=(0.1(L_1+L_2),\\,0,\\,-0.7(L_1+L_2))$ (in °)?",
+             "°", r"\alpha=\operatorname{atan2}(-x,-z)-\operatorname{atan2}(L_2\sin\beta,\,L_1+L_2\cos\beta)",
+             lambda d: _ik_given(d)[0]),
+    _numeric("body_vel_x_mid", "velocity_acceleration", "kinematics",
+             "计算第 1 个支撑相中点（第 $j=n_{su}/2$ 个采样点，默认设置下 $t=5.00$ s）机身中心的速度 $\\dot x_O$（ΣB，单位 mm/s）。",
+             "Compute the velocity $\\dot x_O$ of the body centre at the middle of the first support phase "
+             "(sample $j=n_{su}/2$, $t=5.00$ s with the default settings; ΣB, in mm/s).",
+             "mm/s", r"\dot x_O=\frac{x_{OD}-x_{O}(0)}{T_{su}}\,q'(\tfrac12)=\frac{15}{8}\,\frac{x_{OD}-x_O(0)}{T_{su}}",
+             lambda d: _second_difference(d, "body_center_mm", _n(d, "T_su_s") // 2, 0, 1), needs="run"),
     _choice("blend_coefficients", "velocity_acceleration", "kinematics",
             "支撑相五次多项式 $s(t)=at^5+bt^4+ct^3$（$T=T_{su}$）满足起止点速度、加速度为零，其系数为：",
             "The support-phase quintic $s(t)=at^5+bt^4+ct^3$ with $T=T_{su}$ starts and ends at rest "
@@ -196,38 +402,6 @@ BANK: tuple[Question, ...] = (
              r"x_L=S\big[1-\cos(\pi u)\big]",
              r"x_L=\frac{S}{2}\sin(\pi u)",
              r"x_L=S\,u^2")),
-    _numeric("O0_x", "transforms", "kinematics",
-             "计算斜坡上初始位姿的机身中心 $\\mathbf O(0)$ 的 $x$ 坐标（ΣB，单位 mm）。",
-             "Compute the x coordinate of the initial body centre $\\mathbf O(0)$ on the slope (ΣB, in mm).",
-             "mm", r"\mathbf O(0)=\mathrm{Rot}(Y,-\theta)[0,0,h_0]^T=(-h_0\sin\theta,0,h_0\cos\theta)",
-             lambda d: _num(_summary(d)["initial"]["body_center_mm"][0]), recommended=6),
-    _numeric("O0_z", "transforms", "kinematics",
-             "计算斜坡上初始位姿的机身中心 $\\mathbf O(0)$ 的 $z$ 坐标（ΣB，单位 mm）。",
-             "Compute the z coordinate of the initial body centre $\\mathbf O(0)$ on the slope (ΣB, in mm).",
-             "mm", r"\mathbf O(0)=(-h_0\sin\theta,0,h_0\cos\theta),\ h_0=\tfrac{L_1+L_2}{\sqrt2}",
-             lambda d: _num(_summary(d)["initial"]["body_center_mm"][2]), recommended=6),
-    _numeric("knee1_z_0", "transforms", "kinematics",
-             "由正运动学计算初始位姿下左前腿膝关节 $K_1$ 的 $z$ 坐标（ΣB，单位 mm）。",
-             "By forward kinematics, compute the z coordinate of the front-left knee $K_1$ in the initial pose "
-             "(ΣB, in mm).",
-             "mm", r"\mathbf K_i=\mathbf Q_i+\mathbf R\,(-L_1\sin\alpha_i,0,-L_1\cos\alpha_i)^T",
-             lambda d: _num(_summary(d)["initial"]["knee_mm"][0][2])),
-    _numeric("z_OD1", "transforms", "kinematics",
-             "计算第 1 阶段（BL）支撑相机身目标点的高度 $z_{OD}$（ΣB，单位 mm）。",
-             "Compute the height $z_{OD}$ of the body target of stage 1 (BL) (ΣB, in mm).",
-             "mm", r"z_{OD}=x_{OD}\tan\theta+\frac{H}{\cos\theta}",
-             lambda d: _num(_stage1(d)["body_target_mm"][2]), recommended=7),
-    _numeric("S_max1", "transforms", "kinematics",
-             "计算第 1 阶段摆动腿（左后腿）的最大步长 $S_{max}$（单位 mm）。",
-             "Compute the maximum step length $S_{max}$ of the stage-1 swing leg (back left) (in mm).",
-             "mm", r"S_{max}=\sqrt{(L_1+L_2)^2-z_F^2}-x_F",
-             lambda d: _num(_stage1(d)["s_max_mm"]), recommended=8),
-    _numeric("ik_beta1", "transforms", "kinematics",
-             "机身位于第 1 阶段目标点时，用逆运动学计算左后腿的膝关节角 $\\beta_2$（单位 °）。",
-             "With the body at the stage-1 target, compute the knee angle $\\beta_2$ of the back-left leg by "
-             "inverse kinematics (in °).",
-             "°", r"\beta=-\arccos\frac{x^2+z^2-L_1^2-L_2^2}{2L_1L_2}",
-             _ik_beta_stage1_deg, recommended=9),
     _choice("ik_beta_formula", "transforms", "kinematics",
             "由髋–足向量 ${}^F\\mathbf{QP}=(x,0,z)$ 求膝关节角 $\\beta$ 的正确公式是：",
             "The knee angle $\\beta$ from the hip-to-foot vector ${}^F\\mathbf{QP}=(x,0,z)$ is:",
@@ -258,32 +432,37 @@ BANK: tuple[Question, ...] = (
              r"S_{max}=(L_1+L_2)-\sqrt{x_F^2+z_F^2}")),
 
     # ---- step 10: stability ------------------------------------------------------------------
-    _numeric("zmp_x_0", "zmp", "stability",
-             "计算初始时刻 $t=0$ 的零力矩点坐标 $x_z$（ΣB，单位 mm）。",
-             "Compute the ZMP coordinate $x_z$ at $t=0$ (ΣB, in mm).",
-             "mm", r"x_z=x_c-\frac{z_c\,\ddot x_c}{\ddot z_c+g}",
-             lambda d: _num(_sample(d, "zmp_mm", 0)[0]), needs="run", recommended=10),
-    _numeric("margin_0", "zmp", "stability",
-             "计算初始时刻 $t=0$ 的稳定裕度 $\\sigma$（单位 mm）。",
-             "Compute the stability margin $\\sigma$ at $t=0$ (in mm).",
-             "mm", r"\sigma=\min_{\text{edges}}\frac{(B_x-A_x)(y_z-A_y)-(x_z-A_x)(B_y-A_y)}{\lVert B-A\rVert}",
-             lambda d: _num(_sample(d, "margin_mm", 0)), needs="run"),
-    _numeric("r_1", "zmp", "stability",
-             "计算第 1 阶段支撑三角形的内切圆半径 $r_1$（单位 mm）。",
-             "Compute the incircle radius $r_1$ of the stage-1 support triangle (in mm).",
+    _numeric("zmp_x_2g", "zmp", "stability",
+             "在第 $j=\\lfloor n_{su}/4\\rfloor$ 个采样点（默认 $t=2.50$ s），用你的 $\\mathbf p_c$、$\\ddot{\\mathbf p}_c$，"
+             "若重力加速度是你所选的两倍（$2g$），零力矩点的 $x_z$ 是多少（ΣB，单位 mm）？",
+             "At sample $j=\\lfloor n_{su}/4\\rfloor$ ($t=2.50$ s by default), with your $\\mathbf p_c$ and "
+             "$\\ddot{\\mathbf p}_c$, what would the ZMP $x_z$ be if gravity were twice yours ($2g$) (ΣB, in mm)?",
+             "mm", r"x_z=x_c-\frac{z_c\,\ddot x_c}{\ddot z_c+2g}",
+             _zmp_x_2g, needs="run", recommended=10),
+    _numeric("incircle_front_mid", "zmp", "stability",
+             "计算初始位姿下由前足 $P_1$、$P_3$ 与后足连线 $P_2P_4$ 的中点构成的三角形（水平投影）的内切圆半径（单位 mm）。",
+             "Compute the incircle radius of the triangle formed by the front feet $P_1$, $P_3$ and the midpoint of "
+             "the back feet $P_2P_4$ in the initial pose (horizontal projection, in mm).",
              "mm", r"r=\frac{\sqrt{p(p-a)(p-b)(p-c)}}{p},\ p=\tfrac{a+b+c}{2}",
-             lambda d: _num(_stage1(d)["incircle_radius_mm"]), recommended=11),
-    _numeric("s_bar", "zmp", "stability",
-             "由你的各相平均稳定裕度计算相对平均稳定裕度 $\\bar s$。",
-             "From your phase-mean margins, compute the relative average stability margin $\\bar s$.",
-             "", r"\bar s=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k}",
-             lambda d: _num(_summary(d)["s_bar"]), needs="run"),
-    _numeric("com_acc_x", "velocity_acceleration", "stability",
-             "计算第 $j=\\lfloor n_{su}/4\\rfloor$ 个采样点（默认设置下 $t=2.50$ s）整机质心的加速度 $\\ddot x_c$（中心差分，单位 mm/s²）。",
-             "Compute the centre-of-mass acceleration $\\ddot x_c$ at sample $j=\\lfloor n_{su}/4\\rfloor$ "
-             "($t=2.50$ s with the default settings; central difference, in mm/s²).",
-             "mm/s²", r"\ddot{\mathbf p}_c(t_j)=\frac{\mathbf p_c(t_{j+1})-2\mathbf p_c(t_j)+\mathbf p_c(t_{j-1})}{\Delta t^2}",
-             lambda d: _num(_sample(d, "com_acc_mm_s2", _n(d, "T_su_s") // 4)[0]), needs="run"),
+             _incircle_front_mid, recommended=11),
+    _numeric("margin_lift3", "zmp", "stability",
+             "若在 $t=0$ 时抬起右前腿（3 号），质心投影 $\\mathbf p_c(0)$ 相对支撑三角形 $P_1P_2P_4$ 的稳定裕度 $\\sigma$ 是多少（单位 mm）？",
+             "If the front-right leg (3) were lifted at $t=0$, what would the margin $\\sigma$ of the CoM projection "
+             "$\\mathbf p_c(0)$ in the support triangle $P_1P_2P_4$ be (in mm)?",
+             "mm", r"\sigma=\min_{AB}\frac{(x_B-x_A)(y-y_A)-(x-x_A)(y_B-y_A)}{\lVert B-A\rVert}",
+             _margin_lift3),
+    _numeric("s_bar_r_plus50", "zmp", "stability",
+             "用你各阶段的平均稳定裕度，若每个内切圆半径 $r_k$ 都增大 50 mm，相对平均稳定裕度 $\\bar s'$ 是多少？",
+             "With your phase-mean margins, what would the relative average stability margin $\\bar s'$ be if every "
+             "incircle radius $r_k$ were 50 mm larger?",
+             "", r"\bar s'=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k+50\ \text{mm}}",
+             _s_bar_r_plus_50, needs="run"),
+    _numeric("body_acc_x_quarter", "velocity_acceleration", "stability",
+             "计算第 $j=\\lfloor n_{su}/4\\rfloor$ 个采样点（默认 $t=2.50$ s）机身中心的加速度 $\\ddot x_O$（中心差分，ΣB，单位 mm/s²）。",
+             "Compute the acceleration $\\ddot x_O$ of the body centre at sample $j=\\lfloor n_{su}/4\\rfloor$ "
+             "($t=2.50$ s by default; central difference, ΣB, in mm/s²).",
+             "mm/s²", r"\ddot x_O(t_j)=\frac{x_O(t_{j+1})-2x_O(t_j)+x_O(t_{j-1})}{\Delta t^2}",
+             lambda d: _second_difference(d, "body_center_mm", _n(d, "T_su_s") // 4, 0, 2), needs="run"),
     _choice("zmp_formula", "zmp", "stability",
             "质点模型下零力矩点（支撑面 $z_z=0$）的 $x$ 坐标为：",
             "For the point-mass model, the ZMP x coordinate (support plane $z_z=0$) is:",
@@ -291,9 +470,9 @@ BANK: tuple[Question, ...] = (
              r"x_z=x_c+\frac{z_c\,\ddot x_c}{\ddot z_c+g}",
              r"x_z=x_c-\frac{z_c\,\ddot x_c}{\ddot z_c+{}^B\mathbf g}",
              r"x_z=x_c-\frac{\ddot x_c}{g}")),
-    _choice("s_bar_formula", "zmp", "stability",
-            "相对平均稳定裕度 $\\bar s$ 的定义为：",
-            "The relative average stability margin $\\bar s$ is:",
+    _choice("s_bar_formula", "zmp", "kinematics",
+            "（第 10 步将显示你的 $\\bar s$。）相对平均稳定裕度 $\\bar s$ 的定义为：",
+            "(Step 10 will show your $\\bar s$.) The relative average stability margin $\\bar s$ is:",
             (r"\bar s=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k}",
              r"\bar s=\frac14\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k}",
              r"\bar s=\frac18\sum_{k=1}^{4}\big(\bar\sigma_{su,k}+\bar\sigma_{sw,k}\big)r_k",
@@ -307,29 +486,40 @@ BANK: tuple[Question, ...] = (
              r"P_1P_2,\;P_3P_4")),
 
     # ---- step 11: dynamics -------------------------------------------------------------------
-    _numeric("k_f", "virtual_work", "dynamics",
-             "计算支撑足摩擦约束的系数 $k_f$（${}^Bf_x=k_f\\,{}^Bf_z$）。",
-             "Compute the friction ratio $k_f$ of the support feet (${}^Bf_x=k_f\\,{}^Bf_z$).",
-             "", r"k_f=\frac{\mu\cos\theta-\sin\theta}{\cos\theta+\mu\sin\theta}=\tan(\arctan\mu-\theta)",
-             lambda d: _num(_summary(d)["friction_ratio_k_f"])),
-    _numeric("f_z1_0", "virtual_work", "dynamics",
-             "计算 $t=0$ 时左前足的竖直支反力 ${}^Bf_{1z}$（四足支撑，单位 N）。",
-             "Compute the vertical contact force ${}^Bf_{1z}$ of the front-left foot at $t=0$ (four-foot support, in N).",
-             "N", r"\min\,\mathbf f^T\Lambda\mathbf f\ \text{s.t.}\ A\mathbf f=M_{tot}g\,(1,y_c,x_c)^T",
-             lambda d: _num(_sample(d, "contact_force_B_N", 0)[0][2]), needs="run"),
-    _numeric("tau_hip1_0", "virtual_work", "dynamics",
-             "由虚功原理计算 $t=0$ 时左前腿髋关节力矩 $\\tau_\\alpha=(J^T\\,{}^F\\mathbf f)_1$（单位 N·m）。",
-             "By virtual work, compute the front-left hip torque $\\tau_\\alpha=(J^T\\,{}^F\\mathbf f)_1$ at $t=0$ (in N·m).",
+    _numeric("f_z1_lift3", "virtual_work", "dynamics",
+             "若在 $t=0$ 时抬起右前腿（3 号），三足支撑下左前足的竖直支反力 ${}^Bf_{1z}$ 是多少（单位 N）？",
+             "If the front-right leg (3) were lifted at $t=0$, what would the vertical contact force ${}^Bf_{1z}$ of "
+             "the front-left foot be with three feet on the ground (in N)?",
+             "N", r"\sum f_i=M_{tot}g,\ \sum y_if_i=y_cM_{tot}g,\ \sum(x_i-k_fz_i)f_i=x_cM_{tot}g",
+             lambda d: float(_three_foot_t0(d)[0, 2])),
+    _numeric("tau_hip1_lift3", "virtual_work", "dynamics",
+             "同上（$t=0$ 抬起 3 号腿），由虚功原理计算左前腿髋关节力矩 $\\tau_\\alpha=(J^T\\,{}^F\\mathbf f_1)_1$（单位 N·m）。",
+             "As above (leg 3 lifted at $t=0$), compute the front-left hip torque $\\tau_\\alpha=(J^T\\,{}^F\\mathbf f_1)_1$ "
+             "by virtual work (in N·m).",
              "N·m", r"\boldsymbol\tau=J^T\,{}^F\mathbf f",
-             lambda d: _num(_sample(d, "joint_torque_Nm", 0)[0][0]), needs="run", recommended=12),
-    _numeric("tau2_swing", "lagrange", "dynamics",
-             "由拉格朗日方程计算第 1 阶段摆动相中点时左后腿（摆动腿）的膝关节力矩 $\\tau_2$（单位 N·m）。",
-             "By the Lagrange equations, compute the knee torque $\\tau_2$ of the back-left swing leg at the middle "
-             "of the stage-1 swing (in N·m).",
+             _tau_hip1_three_foot, recommended=12),
+    _numeric("tau2_given", "lagrange", "dynamics",
+             "你的摆动腿在 $\\alpha=30^\\circ$、$\\beta=-60^\\circ$、$\\dot\\alpha=0.5$ rad/s、$\\dot\\beta=\\ddot\\alpha=\\ddot\\beta=0$ 时，"
+             "由拉格朗日方程计算膝关节力矩 $\\tau_2$（单位 N·m）。",
+             "For your swing leg at $\\alpha=30^\\circ$, $\\beta=-60^\\circ$, $\\dot\\alpha=0.5$ rad/s, "
+             "$\\dot\\beta=\\ddot\\alpha=\\ddot\\beta=0$, compute the knee torque $\\tau_2$ by the Lagrange equations (in N·m).",
              "N·m", r"\tau_2=\big(\tfrac13m_2L_2^2+\tfrac12m_2L_1L_2\cos\beta\big)\ddot\alpha+\tfrac13m_2L_2^2\ddot\beta"
                     r"+\tfrac12m_2L_1L_2\sin\beta\,\dot\alpha^2+\tfrac12m_2gL_2\sin(\alpha+\beta)",
-             lambda d: _num(_sample(d, "joint_torque_Nm", _n(d, "T_su_s") + _n(d, "T_sw_s") // 2)[1][1]),
-             needs="run", recommended=12),
+             lambda d: _swing_tau(d, 1), recommended=12),
+    _numeric("tau1_given", "lagrange", "dynamics",
+             "同一状态（$\\alpha=30^\\circ$、$\\beta=-60^\\circ$、$\\dot\\alpha=0.5$ rad/s，其余为零），计算髋关节力矩 $\\tau_1$（单位 N·m）。",
+             "In the same state ($\\alpha=30^\\circ$, $\\beta=-60^\\circ$, $\\dot\\alpha=0.5$ rad/s, the rest zero), compute the "
+             "hip torque $\\tau_1$ (in N·m).",
+             "N·m", r"\tau_1=\big(\tfrac12m_1+m_2\big)gL_1\sin\alpha+\tfrac12m_2gL_2\sin(\alpha+\beta)"
+                    r"\ \ (\dot\beta=\ddot\alpha=\ddot\beta=0)",
+             lambda d: _swing_tau(d, 0)),
+    _numeric("K_swing_given", "kinetic_energy", "dynamics",
+             "你的摆动腿在 $\\beta=-90^\\circ$、$\\dot\\alpha=1$ rad/s、$\\dot\\beta=-1$ rad/s 时的动能 $\\mathcal K_1+\\mathcal K_2$ 是多少（单位 J）？",
+             "What is the kinetic energy $\\mathcal K_1+\\mathcal K_2$ of your swing leg at $\\beta=-90^\\circ$, "
+             "$\\dot\\alpha=1$ rad/s, $\\dot\\beta=-1$ rad/s (in J)?",
+             "J", r"\mathcal K=\tfrac16m_1L_1^2\dot\alpha^2+\tfrac12m_2\Big[\big(L_1^2+\tfrac{L_2^2}{3}+L_1L_2\cos\beta\big)\dot\alpha^2"
+                  r"+\tfrac{L_2^2}{3}\dot\beta^2+\big(\tfrac23L_2^2+L_1L_2\cos\beta\big)\dot\alpha\dot\beta\Big]",
+             _swing_kinetic_energy),
     _choice("jacobian_torque", "virtual_work", "dynamics",
             "支撑腿关节力矩与足端接触力的关系（虚功原理）为：",
             "By virtual work, the support-leg joint torques and the foot contact force are related by:",
