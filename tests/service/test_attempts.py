@@ -341,9 +341,22 @@ def test_class_settings_are_read_only_for_students(client):
     s.design_steps(example(EX2), steps=(2, 3, 4, 5))
     st = s.ok(6, {"swing_trajectory": "rectangle", "gait": {"T_su_s": 10, "k_S": 0.6}, "dt_s": 0.02})
     assert st["steps"][5]["inputs"]["gait"] == {"T_su_s": 10, "k_S": 0.6}, "recorded as sent"
-    assert st["design"]["gait"] == {"T_su_s": 5, "T_sw_s": 5}, "the teacher's gait replaces the student's"
+    assert st["design"]["gait"] == {"T_su_s": 5, "T_sw_s": 5, "k_S": 0.6}, \
+        "the teacher's gait keys replace the student's, key by key"
     assert st["design"]["dt_s"] == 0.02, "a key the teacher did not set stays the student's"
     assert st["teacher_settings"]["gait"]["T_su_s"] == 5
+
+
+def test_teacher_settings_are_checked_by_the_engine_rules(client):
+    """SPEC §2.11 ranges on the server: μ ∈ [0, 2], s_ref ∈ (0, 2]; H valid for some leg design (170–810 mm)."""
+    for settings, field in [({"gait": {"mu": 3}}, "gait.mu"), ({"s_ref": 0}, "s_ref"),
+                            ({"gait": {"H_mm": 900}}, "gait.H_mm"), ({"dt_s": 0.3}, "dt_s")]:
+        r = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": settings})
+        assert r.status_code == 422, settings
+        err = r.json()["errors"][0]
+        assert err["field"] == field and err["code"] == "E_RANGE" and err["message"] and err["message_en"]
+    ok = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"gait": {"H_mm": 800}}})
+    assert ok.status_code == 201  # valid for L1 + L2 = 900 mm (0.9 · 900 = 810)
 
 
 def test_finish_needs_the_result_step(client):

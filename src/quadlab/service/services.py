@@ -21,6 +21,7 @@ import quadlab
 from quadlab import assessment
 from quadlab.assessment import BY_ID, KeyUnavailable
 from quadlab.assessment.grading import DEFAULT_REL_TOL
+from quadlab.engine.inputs import validate
 from quadlab.service import steps as S
 from quadlab.service.errors import ApiError, field_errors, forbidden, not_found
 from quadlab.service.models import Attempt, AttemptQuestion, Design, Run, SchoolClass, Step, StepEvent, utcnow
@@ -71,7 +72,28 @@ def invalid_design(errors: list[dict]) -> ApiError:
 
 # --- classes ------------------------------------------------------------------------------------
 
+# The extreme leg designs of SPEC §2.6: H and h_max depend on L1, L2, so a teacher's value is
+# accepted when it is valid for at least one student design (SPEC §2.11's ranges, by the engine).
+_LEG_EXTREMES = ((320.0, 360.0), (420.0, 480.0))
+
+
+def check_teacher_settings(settings: dict[str, Any]) -> None:
+    """Validate a class's settings with the engine's own rules (SPEC §2.11); 422 with field errors."""
+    keep = ("gait.", "dt_s", "s_ref")
+    errors_by_legs = []
+    for L1, L2 in _LEG_EXTREMES:
+        doc = S.assemble({3: {"frame": {"material": "aluminium_alloy"}},
+                          4: {"layout": {"2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel"}},
+                          5: {"legs": {"material": "titanium_alloy", "L1_mm": L1, "L2_mm": L2}}},
+                         {k: v for k, v in settings.items() if k in ("gait", "dt_s", "s_ref")})
+        result = validate(doc)
+        errors_by_legs.append([e for e in result if e["field"].startswith(keep)] if isinstance(result, list) else [])
+    if all(errors_by_legs):
+        raise field_errors(errors_by_legs[0])
+
+
 def create_class(session: Session, name: str, teacher_name: str, settings: dict[str, Any]) -> tuple[SchoolClass, str]:
+    check_teacher_settings(settings)
     token = new_token()
     for _ in range(20):
         cls = SchoolClass(code=new_code(6), name=name, teacher_name=teacher_name,

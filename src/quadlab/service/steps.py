@@ -56,7 +56,8 @@ def assemble(step_inputs: dict[int, dict[str, Any]], settings: dict[str, Any] | 
     """The SPEC §2.1 input document from the saved design steps (2–6) and the class's teacher settings.
 
     Each design step contributes only the keys it owns; a class's settings replace the teacher
-    keys (gait, dt_s, s_ref) of the students' input.
+    keys of the students' input one by one (``dt_s``, ``s_ref``, and each key of ``gait``: a teacher
+    who sets only μ keeps the student's other gait values).
     """
     doc: dict[str, Any] = {}
     for n, keys in DESIGN_KEYS.items():
@@ -66,5 +67,6 @@ def assemble(step_inputs: dict[int, dict[str, Any]], settings: dict[str, Any] | 
                 doc[k] = inputs[k]
     for k in TEACHER_KEYS:
         if settings and k in settings:
-            doc[k] = settings[k]
+            own = doc.get(k)
+            doc[k] = {**own, **settings[k]} if isinstance(own, dict) and isinstance(settings[k], dict) else settings[k]
     return doc
