@@ -482,6 +482,8 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
         has = ~np.all(np.isnan(abs_tau), axis=0)                            # (4, 2)
         peak = np.where(has, np.nanmax(np.where(np.isnan(abs_tau), -np.inf, abs_tau), axis=0), np.nan)
         peak_list = [[None if np.isnan(v) else float(v) for v in row] for row in peak]
+        if not has.any():  # no sample with an E4 value (a lift-off at j = 0): the array is null (§6.2)
+            peak_list = None
     else:
         peak_list = None
     summary = {
