@@ -29,12 +29,18 @@ async function liveNumber(page: Page, testid: string): Promise<number> {
 test("a student completes a whole experiment and downloads the report", async ({ page }) => {
   const shots = new Shots(page);
   const api = recordApi(page);
+  // the page text of every screen, with the number of API responses seen when it was read
+  const pageTexts: PageText[] = [];
+  const snap = async () => {
+    pageTexts.push({ seq: api.log.length, text: await page.locator("body").innerText() });
+  };
   const pageErrors: string[] = [];
   page.on("pageerror", (e) => pageErrors.push(e.message));
 
   // 1 · introduction
   await intro(page, "张三", "20260001");
   await expect(page.getByTestId("gait-diagram")).toBeVisible();
+  await snap();
   await shots.take("intro");
   await next(page, 2);
 
@@ -42,6 +48,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   await page.getByTestId("gravity-moon").check();
   await page.getByTestId("field-slope_deg").fill("10");
   await expect(page.getByTestId("error-slope_deg")).toHaveCount(0);
+  await snap();
   await shots.take("environment");
   await next(page, 3);
 
@@ -51,6 +58,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   await page.getByTestId("field-frame-width_mm").fill("600");
   live.m_body = await liveNumber(page, "live-plate-mass");
   expect(live.m_body).toBeCloseTo(2700 * 0.9 * 0.6 * 0.005, 3); // ρ1·l·w·d with d = 5 mm
+  await snap();
   await shots.take("frame");
   await next(page, 4);
 
@@ -62,6 +70,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   // SPEC §7.2: ᶠp_G = (44.207, 0, 0) mm for the centre column
   expect(Number(com1)).toBeCloseTo(44.207, 2);
   live.p_G_x = Number(com1);
+  await snap();
   await shots.take("instruments");
   await next(page, 5);
 
@@ -76,23 +85,29 @@ test("a student completes a whole experiment and downloads the report", async ({
   live.m_shank = await liveNumber(page, "live-shank-mass");
   live.M_tot = await liveNumber(page, "live-total-mass");
   expect(live.M_tot).toBeCloseTo(72.453, 2); // SPEC §7.2
+  await snap();
   await shots.take("legs");
   await next(page, 6);
 
   // 6 · gait: rectangle; the teacher settings are read-only
   await page.getByTestId("trajectory-choice-rectangle").check();
   await expect(page.getByTestId("teacher-settings")).toBeVisible();
+  await snap();
   await shots.take("gait");
   await next(page, 7); // simulates the design
 
   // 7 · masses and CoM
-  expect(await answerAll(page, (id) => live[id])).toBeGreaterThan(0);
+  await snap();
+  expect(await answerAll(page)).toBeGreaterThan(0);
+  await snap();
   await shots.take("masses");
   await next(page, 8);
 
   // 8 · kinematics: the initial pose in 3D with its labels
   await expect(page.getByTestId("initial-pose-table")).toBeVisible();
+  await snap();
   await answerAll(page);
+  await snap();
   await shots.take("kinematics");
   await next(page, 9); // the attempt's recorded run: completes
 
@@ -101,6 +116,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   await expect(page.getByTestId("walk-plots")).toBeVisible();
   await expect(page.getByTestId("plan-table")).toBeVisible();
   const phase = page.getByTestId("walk-phase");
+  await snap();
   await shots.take("walk-start");
   const t0 = numbersIn((await phase.textContent()) ?? "").pop();
   await page.getByTestId("walk-speed").selectOption("8");
@@ -111,6 +127,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   await page.waitForTimeout(500);
   await page.getByTestId("walk-play").click(); // pause
   await expect(page.getByTestId("walk-play")).toHaveAttribute("aria-pressed", "false");
+  await snap();
   await shots.take("walk-playing");
   // scrub to the middle of stage 2 (t = 30 s of 80 s: the BR swing)
   const scrub = page.getByTestId("walk-scrubber");
@@ -132,24 +149,30 @@ test("a student completes a whole experiment and downloads the report", async ({
     input.value = String(v);
     input.dispatchEvent(new Event("input", { bubbles: true }));
   }, Math.round((max * 35) / 80));
+  await snap();
   await shots.take("walk-scrubbed");
   await next(page, 10);
 
   // 10 · stability
   await expect(page.getByTestId("sbar-formula")).toBeVisible();
+  await snap();
   await answerAll(page);
+  await snap();
   await shots.take("stability");
   await next(page, 11);
 
   // 11 · dynamics
   await expect(page.getByTestId("torque-table")).toBeVisible();
+  await snap();
   await answerAll(page);
+  await snap();
   await shots.take("dynamics");
   await next(page, 12);
 
   // 12 · result: the quiz and stability points; "next" finishes the attempt and opens the report
   await expect(page.getByTestId("run-status")).toHaveText("completed");
   await expect(page.getByTestId("grade-table")).toBeVisible();
+  await snap();
   await shots.take("result-before-finish");
   await next(page, 13);
   await expect(page.getByTestId("view-report")).toBeVisible();
@@ -167,6 +190,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   expect(stab).toBeGreaterThanOrEqual(0);
   expect(stab).toBeLessThanOrEqual(40);
   expect(quiz % 5).toBe(0);
+  await snap();
   await shots.take("result");
 
   // the points shown are the server's: the graded answers it sent, and the finished attempt's grade
@@ -178,14 +202,18 @@ test("a student completes a whole experiment and downloads the report", async ({
   const finished = api.log.filter((e) => /\/finish$/.test(new URL(e.url).pathname) && e.status === 200);
   expect(finished).toHaveLength(1);
   expect((JSON.parse(finished[0].body) as { grade: number }).grade).toBe(grade);
-  // the masses answers typed from the live values are right (they are the engine's numbers)
-  for (const q of graded.filter((g) => g.id in live)) expect(q.points, `question ${q.id} answered with the live value`).toBe(5);
+  // the live values are not keys (docs/decisions.md item 19): none of them is a numeric question's reference
+  for (const e of answers) {
+    const ref = (JSON.parse(e.body) as Graded).reference;
+    for (const v of Object.values(live)) if (typeof ref?.value === "number") expect(Math.abs(ref.value - v) > 1e-6 * Math.abs(v)).toBe(true);
+  }
 
   // 13 · report again (the progress bar), the printable page and the PDF download
   await page.getByTestId("step-nav-report").click();
   await expect(title(page)).toHaveText(/^13\. /);
   await expect(page.getByTestId("view-report")).toBeVisible();
   await expect(page.getByTestId("report-margin-plot")).toBeVisible();
+  await snap();
   await shots.take("report");
   const download = page.waitForEvent("download");
   await page.getByTestId("btn-pdf").click();
@@ -200,7 +228,7 @@ test("a student completes a whole experiment and downloads the report", async ({
 
   // -------- no answer key reached the client before its question was submitted --------
   await test.step("no answer key in any API response before its submission", async () => {
-    checkNoKeyBeforeSubmission(api.log);
+    checkNoKeyBeforeSubmission(api.log, pageTexts);
   });
 });
 
@@ -209,8 +237,6 @@ interface Graded {
   kind?: string;
   reference: { formula?: string; value?: number; tolerance?: number; option?: string } | null;
 }
-
-const MEASUREMENT = /^\/api\/(simulations|attempts\/[^/]+\/runs)$/;
 
 /** JSON paths of a number in a document (for the failure message). */
 function where(body: string, v: number): string {
@@ -228,39 +254,21 @@ function where(body: string, v: number): string {
 }
 
 /**
- * A response split into what is checked for keys and the experiment's measurements (docs/api.md:
- * the simulation results and the attempt's recorded runs: `runs_list` of an attempt state and the
- * result the server records for step 9, the walk).
+ * For every answered question: no response seen before its answer response carries its key —
+ * the tolerance and the reference value in any response (the simulation results and the recorded
+ * runs included: no question asks one of the experiment's own numbers, docs/decisions.md item 19),
+ * nor any screen read before it; in the question lists the fields `reference`, `points`,
+ * `correct` and `answer` are null until it is submitted.
  */
-function splitMeasurements(e: Seen): [string, string] {
-  if (MEASUREMENT.test(new URL(e.url).pathname)) return ["", e.body];
-  try {
-    const doc = JSON.parse(e.body) as Record<string, unknown>;
-    if (doc && typeof doc === "object" && "runs_list" in doc) {
-      // the attempt's runs, and step 9's recorded result (the walk: the run's summary)
-      const { runs_list, steps, ...rest } = doc as { runs_list: unknown; steps?: Array<{ number: number; result: unknown }> };
-      const walk = (steps ?? []).filter((st) => st.number === 9).map((st) => st.result);
-      const others = (steps ?? []).map((st) => (st.number === 9 ? { ...st, result: null } : st));
-      return [JSON.stringify({ ...rest, steps: others }), JSON.stringify([runs_list, walk])];
-    }
-  } catch {
-    /* not JSON: checked whole */
-  }
-  return [e.body, ""];
+interface PageText {
+  seq: number;
+  text: string;
 }
 
-/**
- * For every answered question: no response seen before its answer response carries its key —
- * the tolerance anywhere, the reference value in any non-measurement response (the question lists,
- * attempt states, step saves), and in the question lists the fields `reference`, `points`,
- * `correct` and `answer` are null until it is submitted. Simulation results are the experiment's
- * measurements and are not redacted (docs/api.md); the values they share with a key are reported.
- */
-function checkNoKeyBeforeSubmission(log: Seen[]): void {
+function checkNoKeyBeforeSubmission(log: Seen[], pageTexts: PageText[]): void {
   const path = (e: Seen) => new URL(e.url).pathname;
   const answers = log.filter((e) => /\/questions\/[^/]+\/answer$/.test(path(e)) && e.status === 200);
   expect(answers.length).toBe(12);
-  const shared: string[] = [];
   for (const a of answers) {
     const q = JSON.parse(a.body) as Graded;
     expect(q.reference, `question ${q.id} has its reference after submission`).not.toBeNull();
@@ -280,10 +288,19 @@ function checkNoKeyBeforeSubmission(log: Seen[]): void {
     const significant = (v: number) => JSON.stringify(v).split("e")[0].replace(/[^0-9]/g, "").replace(/^0+/, "").length;
     if (typeof ref.value === "number" && significant(ref.value) >= 4) {
       const re = literalRe(ref.value);
+      // every response before it — the simulation results and the recorded runs included (docs/decisions.md 19)
       for (const e of before) {
-        const [checked, measured] = splitMeasurements(e);
-        if (re.test(measured)) shared.push(`${q.id}=${ref.value} in ${e.method} ${path(e)}`);
-        expect(re.test(checked), `${q.id}'s reference ${ref.value} in ${e.method} ${path(e)} before submission at ${where(checked, ref.value)}`).toBe(false);
+        expect(re.test(e.body), `${q.id}'s reference ${ref.value} in ${e.method} ${path(e)} before submission at ${where(e.body, ref.value)}`).toBe(false);
+      }
+      // and every screen read before it, as printed (the value rounded to 3–6 significant digits)
+      for (const t of pageTexts.filter((x) => x.seq <= a.seq)) {
+        for (const digits of [3, 4, 5, 6]) {
+          if (Math.abs(ref.value) < 10 ** (-digits + 2)) continue;
+          const shown = Number(ref.value.toPrecision(digits)).toString();
+          if (shown.replace(/[^0-9]/g, "").replace(/^0+/, "").length < 4) continue;
+          const sre = new RegExp(`(^|[^0-9.])${shown.replace(/[.+-]/g, "\\$&")}([^0-9]|$)`);
+          expect(sre.test(t.text), `${q.id}'s reference ${ref.value} shown as ${shown} on a screen before submission`).toBe(false);
+        }
       }
     }
     if (typeof ref.tolerance === "number" && significant(ref.tolerance) >= 4) {
@@ -292,10 +309,6 @@ function checkNoKeyBeforeSubmission(log: Seen[]): void {
       const re = literalRe(ref.tolerance);
       for (const e of before) expect(re.test(e.body), `${q.id}'s tolerance ${ref.tolerance} in ${e.method} ${path(e)}`).toBe(false);
     }
-  }
-  if (shared.length) {
-    test.info().annotations.push({ type: "measurement", description: `reference values also in the simulation results: ${shared.join("; ")}` });
-    console.log(`[no-key] reference values that are also measurements in the run results: ${shared.join("; ")}`);
   }
 }
 
