@@ -401,7 +401,7 @@ def test_summary_with_only_a_lift_off_sample():
     assert s["slip_any"] is False and s["first_slip_t_s"] is None
     assert s["mu_required_max"] is None and s["min_margin_slope_plane_mm"] is None
     assert s["fell_slope_zmp"] is False
-    assert s["peak_abs_actuator_torque_Nm"] == [[None, None]] * 4
+    assert s["peak_abs_actuator_torque_Nm"] is None  # §6.2: no value → the whole array is null
 
 
 def test_extensions_batched_equals_scalar():

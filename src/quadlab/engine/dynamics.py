@@ -221,11 +221,25 @@ def contact_forces_three(feet_B, swing_leg, p_c, M_tot, g, k_f) -> np.ndarray:
     if n and s.min() < 1:
         raise ValueError("contact_forces_three needs swing_leg in 1..4 at every sample")
     idx = SUPPORT_LEGS[s]                                        # (n, 3)
-    A = np.take_along_axis(_force_matrix(feet_B, k_f), idx[:, None, :], axis=2)   # (n, 3, 3)
-    f3 = np.linalg.solve(A, _rhs(p_c, M_tot, g)[..., None])[..., 0]
     f = np.zeros((n, 4))
-    np.put_along_axis(f, idx, f3, axis=1)
+    np.put_along_axis(f, idx, _barycentric(feet_B, idx, p_c, k_f) * (M_tot * g), axis=1)
     return f
+
+
+def _barycentric(feet_B: np.ndarray, idx: np.ndarray, p_c: np.ndarray, k_f: float) -> np.ndarray:
+    """Barycentric weights of (x_c, y_c) in the triangle of the "skewed" feet (x_i − k_f z_i, y_i).
+
+    They solve the three §4.23 equations divided by M_tot g (Σw = 1, Σ y_i w_i = y_c,
+    Σ (x_i − k_f z_i) w_i = x_c): Cramer's rule, i.e. ratios of signed areas. Shape (n, 3).
+    """
+    rows = np.arange(feet_B.shape[0])[:, None]
+    P = feet_B[rows, idx]                                        # (n, 3, 3)
+    u, y = P[..., 0] - k_f * P[..., 2], P[..., 1]
+    du, dy = u - p_c[:, None, 0], y - p_c[:, None, 1]            # vertices relative to the CoM
+    # w_i ∝ area(p, v_j, v_k) for (i, j, k) cyclic
+    cross = du * np.roll(dy, -1, axis=1) - dy * np.roll(du, -1, axis=1)   # area(p, v_i, v_{i+1})
+    w = np.roll(cross, -1, axis=1)                               # area(p, v_{i+1}, v_{i+2})
+    return w / w.sum(axis=1, keepdims=True)
 
 
 # SPEC §4.24 — four-foot support: batched 7×7 KKT solve
@@ -277,17 +291,30 @@ def contact_forces_four_nullspace(feet_B, p_c, M_tot, g, k_f) -> np.ndarray:
         ``{}^B f_i = (k_f f_i, 0, f_i)`` [N].
     """
     feet_B, p_c = _check_force_inputs(feet_B, p_c)
-    A = _force_matrix(feet_B, k_f)                                # (n, 3, 4)
-    b = _rhs(p_c, M_tot, g)
-    # n_j = (-1)^j det A_(j): cofactor expansion of the 4×4 matrix [a; A] along a free row.
-    cols = [[c for c in range(4) if c != j] for j in range(4)]
-    nvec = np.stack([(-1.0) ** j * np.linalg.det(A[:, :, cols[j]]) for j in range(4)], axis=-1)
-    AAt = A @ np.swapaxes(A, 1, 2)
-    f_p = (np.swapaxes(A, 1, 2) @ np.linalg.solve(AAt, b[..., None]))[..., 0]
-    Ln = nvec @ LAMBDA                                            # Lambda symmetric
-    zeta = -np.einsum("ni,ni->n", Ln, f_p) / np.einsum("ni,ni->n", Ln, nvec)
-    f = f_p + zeta[:, None] * nvec
-    return _vertical_to_B(f, k_f)
+    return _vertical_to_B(_four_nullspace(feet_B, p_c, M_tot, g, k_f), k_f)
+
+
+def _four_nullspace(feet_B: np.ndarray, p_c: np.ndarray, M_tot: float, g: float, k_f: float) -> np.ndarray:
+    """§4.24's f = f_p + ζ n, written out; vertical forces, shape (n, 4).
+
+    n spans ker A: n_j = (−1)^j det A_(j), the 3×3 minors of the columns c_j = (1, y_j, u_j),
+    u_j = x_j − k_f z_j. Any particular solution f_p will do: the barycentric solution on legs
+    1, 2, 3 (never collinear: 1, 2 on the left, 3 on the right), 0 on leg 4.
+    """
+    n = feet_B.shape[0]
+    u = feet_B[..., 0] - k_f * feet_B[..., 2]                      # (n, 4)
+    y = feet_B[..., 1]
+
+    def det3(i: int, j: int, k: int) -> np.ndarray:  # det [c_i c_j c_k] with first row ones
+        return (y[:, j] * u[:, k] - u[:, j] * y[:, k]) - (y[:, i] * u[:, k] - u[:, i] * y[:, k]) \
+            + (y[:, i] * u[:, j] - u[:, i] * y[:, j])
+
+    nvec = np.stack([det3(1, 2, 3), -det3(0, 2, 3), det3(0, 1, 3), -det3(0, 1, 2)], axis=-1)
+    f_p = np.zeros((n, 4))
+    f_p[:, :3] = _barycentric(feet_B, np.broadcast_to(np.arange(3), (n, 3)), p_c, k_f) * (M_tot * g)
+    Ln = nvec @ LAMBDA                                            # Λ symmetric
+    zeta = -(Ln * f_p).sum(axis=1) / (Ln * nvec).sum(axis=1)
+    return f_p + zeta[:, None] * nvec
 
 
 # SPEC §4.23 (swing) and §4.24 (t = 0 and support)
@@ -320,7 +347,7 @@ def contact_forces(feet_B, swing_leg, p_c, M_tot, g, k_f) -> np.ndarray:
     f = np.zeros((n, 4))
     four = s == 0
     if np.any(four):
-        f[four] = contact_forces_four_kkt(feet_B[four], p_c[four], M_tot, g, k_f)
+        f[four] = _four_nullspace(feet_B[four], p_c[four], M_tot, g, k_f)
     if np.any(~four):
         f[~four] = contact_forces_three(feet_B[~four], s[~four], p_c[~four], M_tot, g, k_f)
     return _vertical_to_B(f, k_f)
