@@ -54,6 +54,31 @@ describe("steps", () => {
     expect(canOpen(back, "legs")).toBe(false);
   });
 
+  it("locks the walk, stability, dynamics and report after a fall, even though the result step is later", () => {
+    const s = walkTo(8); // saved through kinematics; the recorded run fell
+    const fell = afterRun(s, "fell");
+    expect(fell.current).toBe("result");
+    for (const step of ["walk", "stability", "dynamics", "report"] as const) expect(canOpen(fell, step)).toBe(false);
+    for (const step of ["intro", "instruments", "kinematics", "result"] as const) expect(canOpen(fell, step)).toBe(true);
+    // back on step 8, the result screen with the reason can still be opened, the walk cannot
+    const k = goTo(fell, "kinematics");
+    expect(k.current).toBe("kinematics");
+    expect(canOpen(k, "result")).toBe(true);
+    expect(canOpen(k, "walk")).toBe(false);
+    // a completed run unlocks them again, step by step
+    const ok = advance({ ...k, runStatus: "completed" });
+    expect(ok.current).toBe("walk");
+    expect(canOpen(ok, "stability")).toBe(false);
+    expect(canOpen(advance(ok), "stability")).toBe(true);
+  });
+
+  it("locks them too when the preview after the gait step is unreachable", () => {
+    const s = advance({ ...walkTo(5), runStatus: "unreachable" }); // at masses
+    expect(canOpen(s, "kinematics")).toBe(false);
+    expect(canOpen(advance(s), "kinematics")).toBe(true);
+    expect(canOpen(advance(s), "walk")).toBe(false); // at step 8 the walk stays locked
+  });
+
   it("sends an unreachable plan back to the frame step and keeps a completed run going", () => {
     const s = walkTo(6);
     expect(sendBack(afterRun(s, "unreachable")).current).toBe("frame");

@@ -54,10 +54,21 @@ export function progress(state: StepState): number {
  */
 export function canOpen(state: StepState, to: StepId): boolean {
   const i = stepIndex(to);
+  // After a fall or an unreachable plan the walk, the stability and dynamics questions and the
+  // report are locked (whatever was visited before) until a completed run; the result step, which
+  // shows why, stays open once the run has been recorded.
+  if (stopped(state) && i > stepIndex("kinematics") && to !== state.current) {
+    return to === "result" && state.done.includes("kinematics");
+  }
   if (i <= stepIndex(state.current)) return true;
   for (const s of STEP_IDS.slice(0, i)) if (!state.done.includes(s)) return false;
   if (i >= stepIndex(FIRST_RESULT_STEP) && state.runStatus === null) return false;
   return true;
+}
+
+/** Did the latest run of the current design stop (a fall or an unreachable plan)? */
+export function stopped(state: StepState): boolean {
+  return state.runStatus === "fell" || state.runStatus === "unreachable";
 }
 
 /** Mark the current step saved and move to the next one. */
