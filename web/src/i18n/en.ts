@@ -153,6 +153,7 @@ export default {
     statusFell: "fell",
     statusUnreachable: "unreachable",
     atInstant: "3D view at the instant of the fall",
+    atUnreachable: "3D view at the instant the plan became unreachable",
   },
   compare: {
     title: "Moon / Mars / Earth side by side",

@@ -153,6 +153,7 @@ export default {
     statusFell: "跌倒",
     statusUnreachable: "不可达",
     atInstant: "跌倒瞬间的三维视图",
+    atUnreachable: "不可达瞬间的三维视图（腿无法跟随规划）",
   },
   compare: {
     title: "月球 / 火星 / 地球 对比",

@@ -21,7 +21,7 @@ const total = computed(() => state.finished?.grade ?? null);
     <p>{{ $t("result.status") }}: <b data-testid="run-status">{{ r.status }}</b></p>
     <template v-if="r.status !== 'completed'">
       <RunOutcome :result="r" />
-      <h3>{{ $t("result.atInstant") }}</h3>
+      <h3 data-testid="instant-heading">{{ r.status === "unreachable" ? $t("result.atUnreachable") : $t("result.atInstant") }}</h3>
       <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" />
     </template>
     <template v-else>
