@@ -16,6 +16,7 @@ import {
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js'
 import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js'
 
+import { declutterOffsets, type ScreenBox } from './declutter'
 import { dirToView } from './frame'
 import { type Annotations, domLabel, RobotRig, type RigOptions } from './rig'
 import type { DesignInput, ResultDocument } from './types'
@@ -63,6 +64,7 @@ export class RobotScene {
   private width = 0
   private height = 0
   private readonly labelHost: HTMLElement
+  private readonly labelSizes = new WeakMap<HTMLElement, [number, number]>()
   private readonly lastTarget = new Vector3()
   private readonly tmp = new Vector3()
   private disposed = false
@@ -193,6 +195,36 @@ export class RobotScene {
     this.controls.update()
     this.renderer.render(this.scene, this.camera)
     this.labelRenderer.render(this.scene, this.camera)
+    this.declutterLabels()
+  }
+
+  /**
+   * Lift instrument labels that would cover one another (neighbouring cells seen edge-on) just
+   * above each other; call after `labelRenderer.render`. Positions are projected as the CSS2D
+   * renderer does (anchor at the bottom centre of the label); sizes are measured once per label.
+   */
+  declutterLabels(): void {
+    if (this.disposed || this.width <= 0) return
+    const labels = this.rig.instrumentLabels.filter((l) => l.visible && l.element.style.display !== 'none')
+    if (labels.length < 2) return
+    const v = new Vector3()
+    const boxes: ScreenBox[] = labels.map((l) => {
+      const el = l.element
+      let size = this.labelSizes.get(el)
+      if (!size || size[0] === 0) {
+        size = [el.offsetWidth, el.offsetHeight]
+        this.labelSizes.set(el, size)
+      }
+      v.setFromMatrixPosition(l.matrixWorld).project(this.camera)
+      const x = (v.x * 0.5 + 0.5) * this.width
+      const y = (-v.y * 0.5 + 0.5) * this.height
+      return { x: x - size[0] * l.center.x, y: y - size[1] * l.center.y, w: size[0], h: size[1] }
+    })
+    const dy = declutterOffsets(boxes, 2)
+    labels.forEach((l, i) => {
+      const m = dy[i] ? `${Math.round(dy[i])}px` : ''
+      if (l.element.style.marginTop !== m) l.element.style.marginTop = m
+    })
   }
 
   /** Free every GPU resource, the controls' listeners and the label elements. Idempotent. */

@@ -126,6 +126,8 @@ export class RobotRig {
   private readonly normal: Vector3
   private readonly legs: LegParts[] = []
   private readonly labels: CSS2DObject[] = []
+  /** The instruments' name labels (de-overlapped on screen by the scene after each render). */
+  readonly instrumentLabels: CSS2DObject[] = []
   private readonly groups: Record<keyof Annotations, Object3D[]> = {
     points: [],
     frames: [],
@@ -555,6 +557,7 @@ export class RobotRig {
       if (lab) {
         lab.position.set(0, (e / 2 + 10) * VIEW_SCALE, 0)
         lab.center.set(0.5, 1)
+        this.instrumentLabels.push(lab)
       }
     }
   }

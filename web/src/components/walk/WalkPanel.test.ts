@@ -27,6 +27,7 @@ vi.mock('../../scene/RobotScene', () => {
     resetCamera = vi.fn()
     adapt = vi.fn()
     restoreResolution = vi.fn()
+    declutterLabels = vi.fn()
     dispose = vi.fn()
     constructor(doc: any, public options: any) {
       if (sceneLog.fail) throw new Error('WebGL unavailable')
