@@ -37,13 +37,42 @@ export function unitLabel(unit: UnitKey): string {
   return UNITS[unit];
 }
 
-/** Format a number with a fixed count of significant decimals and its unit label. */
-export function formatQuantity(value: number | null | undefined, unit: UnitKey, digits = 2): string {
-  if (value === null || value === undefined || !Number.isFinite(value)) return "—";
+/**
+ * The one number formatter of the screens: `sig` significant figures (default 5), or a fixed
+ * count of `decimals` when given; trailing zeros of the significant form are dropped, "-0" is
+ * "0", and a missing or non-finite value is "—". Numbers of 10^sig or more are rounded to
+ * integers (never an exponent); magnitudes below 1e-4 use an exponent (1.2346e-5).
+ */
+export function formatNumber(value: number | null | undefined, opts: { sig?: number; decimals?: number } = {}): string {
+  if (value === null || value === undefined || typeof value !== "number" || !Number.isFinite(value)) return "—";
+  let text: string;
+  if (opts.decimals !== undefined) {
+    text = value.toFixed(opts.decimals);
+  } else {
+    const sig = opts.sig ?? 5;
+    const a = Math.abs(value);
+    if (a === 0) text = "0";
+    else if (a >= 10 ** sig) text = Math.round(value).toString();
+    else if (a < 1e-4) text = value.toExponential(sig - 1).replace(/\.?0+e/, "e").replace("e+", "e");
+    else text = String(Number(value.toPrecision(sig)));
+  }
+  return /^-0(\.0*)?$/.test(text) ? text.slice(1) : text;
+}
+
+/** A number with its unit label: 5 significant figures, or `decimals` fixed decimals when given. */
+export function formatQuantity(value: number | null | undefined, unit: UnitKey, decimals?: number): string {
+  const text = formatNumber(value, { decimals });
+  if (text === "—") return text;
   const label = UNITS[unit];
-  const text = value.toFixed(digits);
   if (!label) return text;
   return unit === "deg" ? `${text}${label}` : `${text} ${label}`;
+}
+
+/** A value of unknown type for display: numbers through formatNumber, anything else as text. */
+export function formatAny(value: unknown, opts: { sig?: number; decimals?: number } = {}): string {
+  if (typeof value === "number") return formatNumber(value, opts);
+  if (value === null || value === undefined) return "—";
+  return String(value);
 }
 
 export const DEG = Math.PI / 180;

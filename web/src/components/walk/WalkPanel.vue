@@ -14,6 +14,7 @@ import { useI18n } from 'vue-i18n'
 import type { Annotations } from '../../scene/rig'
 import { RobotScene } from '../../scene/RobotScene'
 import type { DesignInput, ResultDocument } from '../../scene/types'
+import { formatNumber } from '../../model/units'
 import { SPEEDS } from './messages'
 import PlanTable from './PlanTable.vue'
 import { advance, type Clock, play } from './playback'
@@ -122,6 +123,7 @@ function frame(now: number) {
     if (dirty || clock.playing) {
       sc.renderer.render(sc.scene, sc.camera)
       sc.labelRenderer.render(sc.scene, sc.camera)
+      sc.declutterLabels()
       dirty = false
     }
   }
@@ -192,7 +194,7 @@ function buildScene() {
   }
   const view = viewEl.value
   if (view) scene.value.resize(view.clientWidth, view.clientHeight)
-  const start = props.highlightTime ?? 0
+  const start = Math.min(Math.max(props.highlightTime ?? 0, 0), tEnd.value)
   clock = { time: start, playing: false }
   playing.value = false
   time.value = start
@@ -223,7 +225,7 @@ watch(() => props.result, async () => {
 })
 watch(() => props.highlightTime, (h) => {
   if (h === undefined || h === null) return
-  clock = { time: h, playing: false }
+  clock = { time: Math.min(Math.max(h, 0), tEnd.value), playing: false }
   playing.value = false
   seek(h)
 })
@@ -258,7 +260,7 @@ defineExpose({ seek, togglePlay, index, time, scene, plots })
         <strong>{{ phaseLabel }}</strong>
         <span v-if="currentStage > 0"> · {{ t('walk.stageOf', { k: currentStage }) }}</span>
         <span> · {{ phaseText }}</span>
-        <span class="walk-phase-time"> · t = {{ time.toFixed(2) }} s</span>
+        <span class="walk-phase-time"> · t = {{ formatNumber(Math.min(time, tEnd), { decimals: 2 }) }} s</span>
       </div>
     </div>
 
@@ -283,7 +285,7 @@ defineExpose({ seek, togglePlay, index, time, scene, plots })
         :aria-label="t('walk.scrubber')"
         @input="onScrub"
       />
-      <span class="walk-time">{{ time.toFixed(2) }} / {{ tEnd.toFixed(2) }} s</span>
+      <span class="walk-time">{{ formatNumber(Math.min(time, tEnd), { decimals: 2 }) }} / {{ formatNumber(tEnd, { decimals: 2 }) }} s</span>
     </div>
 
     <div class="walk-toggles">
