@@ -8,7 +8,7 @@
  * cursor; {@link cursorPatch} moves it (merge it with `chart.setOption(patch)`), and
  * {@link zmpCursorPatch} moves the current point and polygon of the x–y plot.
  */
-import { UNITS } from '../model/units'
+import { formatAny, UNITS } from '../model/units'
 import { COLORS, LEG_COLORS } from '../scene/palette'
 import { supportLegs } from '../scene/polygon'
 import type { ResultDocument } from '../scene/types'
@@ -147,7 +147,7 @@ function timeBase(doc: ResultDocument, names: ChartNames, yName: string, t0: num
   return {
     animation: false,
     grid: { ...GRID },
-    tooltip: { trigger: 'axis', axisPointer: { type: 'line' }, valueFormatter: (v: unknown) => (typeof v === 'number' ? v.toFixed(2) : String(v)) },
+    tooltip: { trigger: 'axis', axisPointer: { type: 'line' }, valueFormatter: (v: unknown) => formatAny(v) },
     axisPointer: { link: [{ xAxisIndex: 'all' }] },
     legend: { type: 'scroll', top: 2, left: 56, right: 8, itemWidth: 16, itemHeight: 8, textStyle: { fontSize: 11 } },
     xAxis: { type: 'value', name: axisName(names.time, UNITS.s), nameLocation: 'middle', nameGap: 22, min: 0, max: T },

@@ -3,12 +3,13 @@ import { computed } from "vue";
 import KatexFormula from "../components/common/KatexFormula.vue";
 import QuestionList from "../components/common/QuestionList.vue";
 import { JACOBIAN_LATEX, LAGRANGE_LATEX } from "../model/formulas";
+import { formatAny } from "../model/units";
 import { state } from "../stores/experiment";
 
 const ext = computed(() => (state.result?.extensions.summary ?? {}) as Record<string, unknown>);
 const textbook = computed(() => state.result?.summary.peak_abs_joint_torque_Nm ?? null);
 const actuator = computed(() => (ext.value.peak_abs_actuator_torque_Nm as number[][] | null) ?? null);
-const f = (v: unknown, d = 3) => (typeof v === "number" ? v.toFixed(d) : "—");
+const f = (v: unknown, d?: number) => formatAny(v, d === undefined ? {} : { decimals: d });
 </script>
 
 <template>

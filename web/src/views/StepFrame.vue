@@ -1,5 +1,6 @@
 <script setup lang="ts">
 import { computed } from "vue";
+import { formatNumber } from "../model/units";
 import { useI18n } from "vue-i18n";
 import NumberField from "../components/common/NumberField.vue";
 import { MATERIAL_KEYS, MATERIALS } from "../model/catalog";
@@ -20,6 +21,6 @@ const mass = computed(() => framePlateMass(state.doc));
     <NumberField v-model="state.doc.frame.length_mm" field="frame.length_mm" :label="$t('frame.length')" unit="mm" />
     <NumberField v-model="state.doc.frame.width_mm" field="frame.width_mm" :label="$t('frame.width')" unit="mm" />
     <p class="muted">{{ $t("frame.thickness") }}</p>
-    <p class="live" data-testid="live-plate-mass">{{ $t("frame.plateMass") }}: {{ Number.isFinite(mass) ? mass.toFixed(3) : "—" }} kg</p>
+    <p class="live" data-testid="live-plate-mass">{{ $t("frame.plateMass") }}: {{ formatNumber(mass) }} kg</p>
   </section>
 </template>

@@ -2,6 +2,7 @@
 import { computed } from "vue";
 import TrajectoryDrawing from "../components/steps/TrajectoryDrawing.vue";
 import { TRAJECTORIES } from "../model/catalog";
+import { formatNumber } from "../model/units";
 import { state } from "../stores/experiment";
 
 const g = computed(() => state.doc.gait);
@@ -24,11 +25,11 @@ const T = computed(() => 4 * (g.value.T_su_s + g.value.T_sw_s));
     <TrajectoryDrawing :shape="state.doc.swing_trajectory" :S="400" :h="hMax" :a1="g.a1" :a2="g.a2" />
     <h3>{{ $t("gait.teacher") }}</h3>
     <table class="readonly" data-testid="teacher-settings">
-      <tr><th>T = 4(T_su + T_sw)</th><td>{{ T }} s</td></tr>
+      <tr><th>T = 4(T_su + T_sw)</th><td>{{ formatNumber(T) }} s</td></tr>
       <tr><th>T_su</th><td>{{ g.T_su_s }} s</td></tr>
       <tr><th>T_sw</th><td>{{ g.T_sw_s }} s</td></tr>
-      <tr><th>H</th><td>{{ H }} mm <small v-if="g.H_mm === null" class="muted">({{ $t("gait.derived") }})</small></td></tr>
-      <tr><th>h_max</th><td>{{ hMax }} mm <small v-if="g.h_max_mm === null" class="muted">({{ $t("gait.derived") }})</small></td></tr>
+      <tr><th>H</th><td>{{ formatNumber(H) }} mm <small v-if="g.H_mm === null" class="muted">({{ $t("gait.derived") }})</small></td></tr>
+      <tr><th>h_max</th><td>{{ formatNumber(hMax) }} mm <small v-if="g.h_max_mm === null" class="muted">({{ $t("gait.derived") }})</small></td></tr>
       <tr><th>a₁, a₂</th><td>{{ g.a1 }}, {{ g.a2 }}</td></tr>
       <tr><th>k_S</th><td>{{ g.k_S }}</td></tr>
       <tr><th>μ</th><td>{{ g.mu }}</td></tr>

@@ -3,8 +3,9 @@ import KatexFormula from "../components/common/KatexFormula.vue";
 import QuestionList from "../components/common/QuestionList.vue";
 import WalkSlot from "../components/common/WalkSlot.vue";
 import { initialPoseLatex } from "../model/formulas";
+import { formatNumber } from "../model/units";
 import { state } from "../stores/experiment";
-const f = (v: number) => v.toFixed(1);
+const f = (v: number) => formatNumber(v, { decimals: 1 });
 </script>
 
 <template>
@@ -21,8 +22,8 @@ const f = (v: number) => v.toFixed(1);
           <td>({{ state.result.summary.initial.hip_mm[i - 1].map(f).join(", ") }})</td>
           <td>({{ state.result.summary.initial.knee_mm[i - 1].map(f).join(", ") }})</td>
           <td>({{ state.result.summary.initial.foot_mm[i - 1].map(f).join(", ") }})</td>
-          <td>{{ state.result.summary.initial.alpha_deg[i - 1].toFixed(2) }}°</td>
-          <td>{{ state.result.summary.initial.beta_deg[i - 1].toFixed(2) }}°</td>
+          <td>{{ formatNumber(state.result.summary.initial.alpha_deg[i - 1], { decimals: 2 }) }}°</td>
+          <td>{{ formatNumber(state.result.summary.initial.beta_deg[i - 1], { decimals: 2 }) }}°</td>
         </tr>
       </tbody>
     </table>

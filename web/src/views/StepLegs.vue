@@ -1,5 +1,6 @@
 <script setup lang="ts">
 import { computed } from "vue";
+import { formatNumber } from "../model/units";
 import { useI18n } from "vue-i18n";
 import NumberField from "../components/common/NumberField.vue";
 import SectionDrawing from "../components/steps/SectionDrawing.vue";
@@ -15,7 +16,7 @@ function setType(t: SectionType) {
   state.doc.legs.section = sec as typeof state.doc.legs.section;
 }
 const m = computed(() => massPreview(state.doc));
-const fmt = (v: number, d = 3) => (Number.isFinite(v) ? v.toFixed(d) : "—");
+const fmt = (v: number, d?: number) => formatNumber(v, d === undefined ? {} : { decimals: d });
 </script>
 
 <template>

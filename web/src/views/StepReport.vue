@@ -6,6 +6,7 @@ import RichText from "../components/common/RichText.vue";
 import { INSTRUMENTS, MATERIALS } from "../model/catalog";
 import { sbarLatex } from "../model/formulas";
 import { plotPoints } from "../model/reportPlot";
+import { formatAny, formatNumber } from "../model/units";
 import { quizPoints, state } from "../stores/experiment";
 
 const { locale, t } = useI18n();
@@ -41,13 +42,13 @@ async function downloadPdf() {
   if (r.value) {
     const s = r.value.summary;
     line("Results", 12);
-    line(`Status: ${r.value.status}   s_bar = ${s.s_bar ?? "-"}   stability points = ${s.score.stability_points_rounded}`);
-    line(`Masses [kg]: plate ${s.masses_kg.frame_plate.toFixed(3)}, instruments ${s.masses_kg.instruments}, thigh ${s.masses_kg.thigh.toFixed(4)}, shank ${s.masses_kg.shank.toFixed(4)}, total ${s.masses_kg.total.toFixed(4)}`);
-    line(`Frame CoM F [mm]: (${s.frame_com_F_mm.map((v) => v.toFixed(2)).join(", ")})`);
+    line(`Status: ${r.value.status}   s_bar = ${formatNumber(s.s_bar)}   stability points = ${s.score.stability_points_rounded}`);
+    line(`Masses [kg]: plate ${formatNumber(s.masses_kg.frame_plate)}, instruments ${formatNumber(s.masses_kg.instruments)}, thigh ${formatNumber(s.masses_kg.thigh)}, shank ${formatNumber(s.masses_kg.shank)}, total ${formatNumber(s.masses_kg.total)}`);
+    line(`Frame CoM F [mm]: (${s.frame_com_F_mm.map((v) => formatNumber(v, { decimals: 2 })).join(", ")})`);
     for (const st of s.stages)
-      line(`Stage ${st.index} ${st.name}: S_x = ${st.step_length_mm.toFixed(1)} mm, r = ${st.incircle_radius_mm.toFixed(1)} mm, mean margins ${st.mean_margin_support_mm?.toFixed(1) ?? "-"} / ${st.mean_margin_swing_mm?.toFixed(1) ?? "-"} mm`);
-    if (s.first_exit) line(`Fell: phase ${s.first_exit.phase_label}, t = ${s.first_exit.t_s} s, margin ${s.first_exit.margin_mm} mm`);
-    if (s.unreachable) line(`Unreachable: leg ${s.unreachable.leg}, phase ${s.unreachable.phase_label}, t = ${s.unreachable.t_s} s, ${s.unreachable.reason}`);
+      line(`Stage ${st.index} ${st.name}: S_x = ${formatNumber(st.step_length_mm, { decimals: 1 })} mm, r = ${formatNumber(st.incircle_radius_mm, { decimals: 1 })} mm, mean margins ${formatNumber(st.mean_margin_support_mm, { decimals: 1 })} / ${formatNumber(st.mean_margin_swing_mm, { decimals: 1 })} mm`);
+    if (s.first_exit) line(`Fell: phase ${s.first_exit.phase_label}, t = ${formatNumber(s.first_exit.t_s, { decimals: 2 })} s, margin ${formatNumber(s.first_exit.margin_mm)} mm`);
+    if (s.unreachable) line(`Unreachable: leg ${s.unreachable.leg}, phase ${s.unreachable.phase_label}, t = ${formatNumber(s.unreachable.t_s, { decimals: 2 })} s, ${s.unreachable.reason}`);
     const mp = plotPoints((r.value.timeseries.t_s ?? []) as number[], (r.value.timeseries.margin_mm ?? []) as (number | null)[], { x: 15, y: y + 2, w: 180, h: 45 });
     line("Stability margin sigma(t) [mm]", 11);
     pdf.setDrawColor(37, 99, 235);
@@ -62,7 +63,7 @@ async function downloadPdf() {
       pdf.addPage();
       y = 15;
     }
-    line(`${i + 1}. [${q.id}] ${q.submitted ? `${q.points ?? 0}/5, answer ${q.answer}` : "not answered"}`, 9);
+    line(`${i + 1}. [${q.id}] ${q.submitted ? `${q.points ?? 0}/5, answer ${formatAny(q.answer)}` : "not answered"}`, 9);
   });
   line(`Quiz points: ${state.finished?.quiz_points ?? quizPoints.value} / 60   Grade: ${state.finished?.grade ?? "-"}`, 12);
   pdf.save(`quadlab-report-${state.student.number || "design"}.pdf`);
@@ -87,20 +88,20 @@ async function downloadPdf() {
     </table>
     <template v-if="r">
       <h3>{{ $t("report.results") }}</h3>
-      <p>{{ $t("result.status") }}: {{ r.status }} · M_tot = {{ r.summary.masses_kg.total.toFixed(3) }} kg · s̄ = {{ r.summary.s_bar?.toFixed(5) ?? "—" }}</p>
+      <p>{{ $t("result.status") }}: {{ r.status }} · M_tot = {{ formatNumber(r.summary.masses_kg.total) }} kg · s̄ = {{ formatNumber(r.summary.s_bar) }}</p>
       <KatexFormula v-if="r.status === 'completed'" :tex="sbarLatex(r.summary.stages)" />
       <svg v-if="marginPlot" viewBox="0 0 600 190" width="600" data-testid="report-margin-plot" role="img" aria-label="σ(t)">
         <rect x="40" y="10" width="540" height="160" fill="none" stroke="#94a3b8" />
         <polyline :points="marginPlot.pts.map((p) => p.join(',')).join(' ')" fill="none" stroke="#2563eb" stroke-width="1.5" />
-        <text x="4" y="20" font-size="10">{{ marginPlot.vmax.toFixed(0) }}</text>
-        <text x="4" y="170" font-size="10">{{ marginPlot.vmin.toFixed(0) }}</text>
+        <text x="4" y="20" font-size="10">{{ formatNumber(marginPlot.vmax, { decimals: 0 }) }}</text>
+        <text x="4" y="170" font-size="10">{{ formatNumber(marginPlot.vmin, { decimals: 0 }) }}</text>
         <text x="300" y="186" font-size="10" text-anchor="middle">σ(t) [mm], t [s]</text>
       </svg>
     </template>
     <h3>{{ $t("report.answers") }}</h3>
     <ol>
       <li v-for="q in state.questions" :key="q.id">
-        <RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /> — {{ q.submitted ? `${q.answer} · ${q.points ?? 0}/5` : "—" }}
+        <RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /> — {{ q.submitted ? `${formatAny(q.answer)} · ${q.points ?? 0}/5` : "—" }}
       </li>
     </ol>
     <p><b>{{ $t("result.grade") }}:</b> {{ state.finished?.grade ?? "—" }} ({{ $t("result.quiz") }} {{ state.finished?.quiz_points ?? quizPoints }} / 60)</p>

@@ -3,12 +3,13 @@
 // could not follow the plan), with the way back.
 import { computed } from "vue";
 import type { ResultDoc } from "../../model/result";
+import { formatNumber } from "../../model/units";
 import { goBackAfterRun } from "../../stores/experiment";
 
 const props = defineProps<{ result: ResultDoc; reminder?: boolean }>();
 const fe = computed(() => props.result.summary.first_exit);
 const un = computed(() => props.result.summary.unreachable);
-const f = (v: number | null | undefined, d = 2) => (v === null || v === undefined ? "—" : v.toFixed(d));
+const f = (v: number | null | undefined, d = 2) => formatNumber(v, { decimals: d });
 </script>
 
 <template>

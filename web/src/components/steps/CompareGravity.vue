@@ -2,6 +2,7 @@
 // The same design under Moon, Mars and Earth gravity (three POST /api/simulations calls), with the
 // differences in ZMP, margins and torques called out.
 import { ref } from "vue";
+import { formatNumber } from "../../model/units";
 import * as API from "../../api";
 import { cloneDocument, requestDocument } from "../../model/document";
 import { gravityFigures, type GravityFigures } from "../../model/result";
@@ -27,14 +28,14 @@ async function run() {
   });
   if (out) rows.value = out;
 }
-const f = (v: number | null | undefined, d = 2) => (v === null || v === undefined || Number.isNaN(v) ? "—" : v.toFixed(d));
+const f = (v: number | null | undefined, d = 2) => formatNumber(v, { decimals: d });
 const diff = (env: string, key: keyof GravityFigures, d = 2) => {
   if (!rows.value || env === "moon") return "";
   const a = rows.value[env]?.[key] as number | null;
   const b = rows.value.moon?.[key] as number | null;
   if (a === null || b === null || a === undefined || b === undefined || Number.isNaN(a) || Number.isNaN(b)) return "";
   const delta = a - b;
-  return ` (${delta >= 0 ? "+" : ""}${delta.toFixed(d)})`;
+  return ` (${delta >= 0 ? "+" : ""}${formatNumber(delta, { decimals: d })})`;
 };
 </script>
 

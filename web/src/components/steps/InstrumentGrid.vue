@@ -3,6 +3,7 @@
 // alternative: select an instrument, then press Enter/Space on a cell. The live loaded-frame CoM
 // marker (SPEC §4.2 preview) moves as they are placed.
 import { computed, ref } from "vue";
+import { formatNumber } from "../../model/units";
 import { useI18n } from "vue-i18n";
 import { INSTRUMENT_KEYS, INSTRUMENTS, type InstrumentKey } from "../../model/catalog";
 import { cellCentre, loadedFrameCom } from "../../model/preview";
@@ -112,7 +113,7 @@ const placedCount = computed(() => new Set(Object.values(state.doc.layout)).size
           </g>
         </svg>
       </div>
-      <p data-testid="com-readout">{{ $t("instruments.com") }}: ᶠp_G = ({{ com[0].toFixed(1) }}, {{ com[1].toFixed(1) }}, 0) mm</p>
+      <p data-testid="com-readout">{{ $t("instruments.com") }}: ᶠp_G = ({{ formatNumber(com[0], { decimals: 1 }) }}, {{ formatNumber(com[1], { decimals: 1 }) }}, 0) mm</p>
     </div>
   </div>
 </template>

@@ -1,13 +1,14 @@
 <script setup lang="ts">
 /** The plan of the four stages (SPEC §6.2 `summary.stages`): targets, steps, incircles, margins. */
 import { useI18n } from 'vue-i18n'
+import { formatNumber } from '../../model/units'
 
 import type { StageSummary } from '../../scene/types'
 
 defineProps<{ stages: StageSummary[]; currentStage?: number }>()
 const { t } = useI18n()
 
-const fmt = (v: number | null | undefined, digits = 1) => (v === null || v === undefined || !Number.isFinite(v) ? '—' : v.toFixed(digits))
+const fmt = (v: number | null | undefined, digits = 1) => formatNumber(v, { decimals: digits })
 const vec = (v: number[] | undefined) => (v ? `(${v.map((x) => fmt(x)).join(', ')})` : '—')
 </script>
 

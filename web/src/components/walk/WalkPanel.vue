@@ -51,7 +51,7 @@ const isPose = computed(() => props.mode === 'pose')
 /** The event of the run worth jumping to: the first exit or the unreachable sample. */
 const event = computed(() => {
   const s = props.result.summary
-  const n = (v: number, d = 2) => v.toFixed(d)
+  const n = (v: number, d = 2) => formatNumber(v, { decimals: d })
   if (s.first_exit) {
     const fe = s.first_exit
     const reason = fe.reason === 'zmp_outside'
@@ -65,7 +65,7 @@ const event = computed(() => {
     return { time: tEnd.value, text: t('walk.status.unreachable', { t: n(u.t_s), phase: u.phase_label, leg: u.leg, reason }), kind: 'unreachable' }
   }
   if (props.result.status === 'completed' && s.s_bar !== null) {
-    return { time: null, text: t('walk.status.completed', { sbar: s.s_bar.toFixed(4) }), kind: 'completed' }
+    return { time: null, text: t('walk.status.completed', { sbar: formatNumber(s.s_bar) }), kind: 'completed' }
   }
   return null
 })
