@@ -1,9 +1,10 @@
 <script setup lang="ts">
 import katex from "katex";
 import { computed } from "vue";
+import { stripSpecRefs } from "../../model/studentText";
 
 const props = defineProps<{ tex: string; display?: boolean }>();
-const html = computed(() => katex.renderToString(props.tex, { throwOnError: false, displayMode: props.display ?? true }));
+const html = computed(() => katex.renderToString(stripSpecRefs(props.tex), { throwOnError: false, displayMode: props.display ?? true }));
 </script>
 
 <template>

@@ -3,6 +3,8 @@
 import { computed, reactive } from "vue";
 import { useI18n } from "vue-i18n";
 import { state, submitAnswer } from "../../stores/experiment";
+import { stripSpecRefs } from "../../model/studentText";
+import { formatAny } from "../../model/units";
 import KatexFormula from "./KatexFormula.vue";
 import RichText from "./RichText.vue";
 
@@ -49,7 +51,7 @@ function submit(qid: string, kind: string) {
         </div>
         <div v-else class="row">
           <input type="text" inputmode="decimal" v-model="drafts[q.id]" :aria-label="$t('quiz.answer')" :data-testid="`answer-${q.id}`" />
-          <span class="unit" v-if="q.unit">{{ q.unit }}</span>
+          <span class="unit" v-if="q.unit">{{ stripSpecRefs(q.unit) }}</span>
         </div>
         <button type="button" class="primary" :data-testid="`submit-${q.id}`" @click="submit(q.id, q.options && q.options.length ? 'choice' : 'numeric')">
           {{ $t("quiz.submit") }}
@@ -62,10 +64,10 @@ function submit(qid: string, kind: string) {
         <div v-if="q.reference">
           {{ $t("quiz.reference") }}:
           <KatexFormula v-if="q.reference.formula" :tex="String(q.reference.formula)" :display="false" />
-          <span v-if="q.reference.value !== undefined"> = {{ q.reference.value }} {{ q.reference.unit ?? "" }}</span>
+          <span v-if="q.reference.value !== undefined"> = {{ formatAny(q.reference.value) }} {{ stripSpecRefs(String(q.reference.unit ?? "")) }}</span>
           <span v-if="q.reference.option !== undefined"> ({{ q.reference.option }})</span>
         </div>
-        <div>{{ $t("quiz.yourAnswer") }}: {{ q.answer }}</div>
+        <div>{{ $t("quiz.yourAnswer") }}: {{ formatAny(q.answer) }}</div>
       </div>
     </article>
   </section>

@@ -2,11 +2,12 @@
 // Text with inline $…$ LaTeX rendered by KaTeX (question prompts and options).
 import katex from "katex";
 import { computed } from "vue";
+import { stripSpecRefs } from "../../model/studentText";
 
 const props = defineProps<{ text: string }>();
 const escape = (s: string) => s.replace(/[&<>"]/g, (c) => ({ "&": "&amp;", "<": "&lt;", ">": "&gt;", '"': "&quot;" })[c]!);
 const html = computed(() =>
-  props.text
+  stripSpecRefs(props.text)
     .split(/(\$[^$]+\$)/g)
     .map((part) =>
       part.startsWith("$") && part.endsWith("$") && part.length > 1
