@@ -34,11 +34,11 @@ const total = computed(() => state.finished?.grade ?? null);
       <p v-if="state.finished" data-testid="finished">{{ $t("result.finished") }}</p>
     </template>
     <h3>{{ $t("report.answers") }}</h3>
-    <table data-testid="answers-table">
+    <table class="answers" data-testid="answers-table">
       <tr v-for="(q, i) in state.questions" :key="q.id">
         <td>{{ i + 1 }}</td>
         <td><RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /></td>
-        <td>{{ q.submitted ? `${q.points ?? 0} / 5` : "—" }}</td>
+        <td class="pts">{{ q.submitted ? `${q.points ?? 0} / 5` : "—" }}</td>
         <td><KatexFormula v-if="q.submitted && q.reference?.formula" :tex="String(q.reference.formula)" :display="false" /></td>
       </tr>
     </table>
@@ -46,3 +46,9 @@ const total = computed(() => state.finished?.grade ?? null);
     <SharePanel />
   </section>
 </template>
+
+<style scoped>
+.answers td.pts {
+  white-space: nowrap;
+}
+</style>

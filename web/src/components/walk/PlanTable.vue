@@ -59,6 +59,7 @@ const vec = (v: number[] | undefined) => (v ? `(${v.map((x) => fmt(x)).join(', '
   margin: 4px 0;
 }
 .plan-table {
+  width: 100%;
   border-collapse: collapse;
   font-size: 12.5px;
   font-variant-numeric: tabular-nums;
@@ -73,6 +74,11 @@ const vec = (v: number[] | undefined) => (v ? `(${v.map((x) => fmt(x)).join(', '
 .plan-table th {
   background: #f1f4f8;
   font-weight: 600;
+  /* long headers wrap so that the eleven columns fit the page at 1366 px; numbers never wrap */
+  white-space: normal;
+  vertical-align: bottom;
+  min-width: 4.5em;
+  max-width: 9em;
 }
 .plan-table td:first-child,
 .plan-table th:first-child {
