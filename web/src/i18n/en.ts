@@ -172,6 +172,7 @@ export default {
     copied: "Copied",
   },
   report: {
+    timeAxis: "time t [s]",
     title: "Experiment report",
     print: "Print",
     pdf: "Download PDF",

@@ -172,6 +172,7 @@ export default {
     copied: "已复制",
   },
   report: {
+    timeAxis: "时间 t [s]",
     title: "实验报告",
     print: "打印",
     pdf: "下载 PDF",

@@ -5,7 +5,7 @@ import KatexFormula from "../components/common/KatexFormula.vue";
 import RichText from "../components/common/RichText.vue";
 import { INSTRUMENTS, MATERIALS } from "../model/catalog";
 import { sbarLatex } from "../model/formulas";
-import { plotPoints } from "../model/reportPlot";
+import { axisTicks, plotPoints } from "../model/reportPlot";
 import { formatAny, formatNumber } from "../model/units";
 import { quizPoints, state } from "../stores/experiment";
 
@@ -17,6 +17,8 @@ const marginPlot = computed(() => {
   const ts = r.value.timeseries;
   return plotPoints((ts.t_s ?? []) as number[], (ts.margin_mm ?? []) as (number | null)[], { x: 40, y: 10, w: 540, h: 160 });
 });
+const tTicks = computed(() => (marginPlot.value ? axisTicks(marginPlot.value.t0, marginPlot.value.t1, 40, 540, 8) : []));
+const vTicks = computed(() => (marginPlot.value ? axisTicks(marginPlot.value.vmin, marginPlot.value.vmax, 0, 160, 5) : []));
 const name = (k: string, tab: Record<string, { zh: string; en: string }>) => (locale.value === "en" ? tab[k]?.en : tab[k]?.zh) ?? k;
 
 const printPage = () => window.print();
@@ -55,7 +57,13 @@ async function downloadPdf() {
     for (let i = 1; i < mp.pts.length; i++) pdf.line(mp.pts[i - 1][0], mp.pts[i - 1][1], mp.pts[i][0], mp.pts[i][1]);
     pdf.setDrawColor(0);
     pdf.rect(15, y, 180, 47);
-    y += 52;
+    pdf.setFontSize(7);
+    for (const k of axisTicks(mp.t0, mp.t1, 15, 180, 8)) {
+      pdf.line(k.pos, y + 47, k.pos, y + 48.5);
+      pdf.text(formatNumber(k.value), k.pos, y + 51, { align: "center" });
+    }
+    pdf.text("t [s]", 195, y + 51, { align: "right" });
+    y += 56;
   }
   line("Answers", 12);
   state.questions.forEach((q, i) => {
@@ -71,7 +79,9 @@ async function downloadPdf() {
 </script>
 
 <template>
-  <section class="step report" data-testid="report">
+  <!-- App.vue puts data-testid="view-report" on this root; the report itself keeps "report" -->
+  <section class="step">
+    <div class="report" data-testid="report">
     <div class="no-print row">
       <button type="button" data-testid="btn-print" @click="printPage">{{ $t("report.print") }}</button>
       <button type="button" class="primary" data-testid="btn-pdf" @click="downloadPdf">{{ $t("report.pdf") }}</button>
@@ -90,12 +100,19 @@ async function downloadPdf() {
       <h3>{{ $t("report.results") }}</h3>
       <p>{{ $t("result.status") }}: {{ r.status }} · M_tot = {{ formatNumber(r.summary.masses_kg.total) }} kg · s̄ = {{ formatNumber(r.summary.s_bar) }}</p>
       <KatexFormula v-if="r.status === 'completed'" :tex="sbarLatex(r.summary.stages)" />
-      <svg v-if="marginPlot" viewBox="0 0 600 190" width="600" data-testid="report-margin-plot" role="img" aria-label="σ(t)">
+      <svg v-if="marginPlot" viewBox="0 0 600 210" width="600" data-testid="report-margin-plot" role="img" aria-label="σ(t)">
         <rect x="40" y="10" width="540" height="160" fill="none" stroke="#94a3b8" />
+        <g v-for="k in vTicks" :key="`v${k.value}`" data-testid="report-plot-vtick">
+          <line x1="36" :y1="170 - k.pos" x2="580" :y2="170 - k.pos" :stroke="k.value === 0 ? '#64748b' : '#e2e8f0'" />
+          <text x="33" :y="173 - k.pos" font-size="10" text-anchor="end">{{ formatNumber(k.value) }}</text>
+        </g>
+        <g v-for="k in tTicks" :key="`t${k.value}`" data-testid="report-plot-ttick">
+          <line :x1="k.pos" y1="170" :x2="k.pos" y2="175" stroke="#64748b" />
+          <text :x="k.pos" y="186" font-size="10" text-anchor="middle">{{ formatNumber(k.value) }}</text>
+        </g>
         <polyline :points="marginPlot.pts.map((p) => p.join(',')).join(' ')" fill="none" stroke="#2563eb" stroke-width="1.5" />
-        <text x="4" y="20" font-size="10">{{ formatNumber(marginPlot.vmax, { decimals: 0 }) }}</text>
-        <text x="4" y="170" font-size="10">{{ formatNumber(marginPlot.vmin, { decimals: 0 }) }}</text>
-        <text x="300" y="186" font-size="10" text-anchor="middle">σ(t) [mm], t [s]</text>
+        <text x="310" y="203" font-size="11" text-anchor="middle">{{ $t("report.timeAxis") }}</text>
+        <text x="10" y="90" font-size="11" text-anchor="middle" transform="rotate(-90 10 90)">σ [mm]</text>
       </svg>
     </template>
     <h3>{{ $t("report.answers") }}</h3>
@@ -106,5 +123,6 @@ async function downloadPdf() {
     </ol>
     <p><b>{{ $t("result.grade") }}:</b> {{ state.finished?.grade ?? "—" }} ({{ $t("result.quiz") }} {{ state.finished?.quiz_points ?? quizPoints }} / 60)</p>
     <span class="muted" hidden>{{ t("app.title") }}</span>
+    </div>
   </section>
 </template>
