@@ -261,6 +261,8 @@ def check_document(inp: dict, out: dict) -> None:
     if out["status"] == "unreachable":
         return
     zmp = arrays["zmp_mm"]
+    if zmp.ndim == 1:  # every row null: a run whose only sample lifts off (j = 0)
+        zmp = np.full((n_s, 3), np.nan)
     sigma = arrays["margin_mm"]
     # cross products of SPEC §4.16 in the polygon order of §3.4 / §3.5, vectorised over samples
     inside = np.empty(n_s, dtype=bool)

@@ -104,11 +104,18 @@ def run(design: Design) -> dict[str, Any]:
     ts["contact_force_B_N"] = f_B[rows]
     ts["contact_force_F_N"] = f_F[rows]
     ext_null = ext["timeseries"].pop("_null")[rows]
-    ext_ts = {key: nullable(value[rows], ext_null) if key in NULLABLE_AT_LIFT_OFF else value[rows]
+    ext_ts = {key: _null_rows(value[rows], ext_null) if key in NULLABLE_AT_LIFT_OFF else value[rows]
               for key, value in ext["timeseries"].items()}
     status = "fell" if fell else "completed"
     return {**base, "status": status, "timeseries": ts,
             "extensions": {"summary": ext["summary"], "timeseries": ext_ts}}
+
+
+def _null_rows(values: np.ndarray, null: np.ndarray) -> np.ndarray:
+    """Null the lift-off samples, and the float samples that are NaN throughout (E3 denominator ≤ 0, §5.3)."""
+    if values.dtype != bool:
+        null = null | np.isnan(values.reshape(len(values), -1)).all(axis=1)
+    return nullable(values, null)
 
 
 def _held(x: np.ndarray) -> np.ndarray:
