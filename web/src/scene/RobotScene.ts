@@ -64,7 +64,7 @@ export class RobotScene {
   private width = 0
   private height = 0
   private readonly labelHost: HTMLElement
-  private readonly labelSizes = new WeakMap<HTMLElement, [number, number]>()
+  private labelSizes = new WeakMap<HTMLElement, [number, number]>()
   private readonly lastTarget = new Vector3()
   private readonly tmp = new Vector3()
   private disposed = false
@@ -196,6 +196,12 @@ export class RobotScene {
     this.renderer.render(this.scene, this.camera)
     this.labelRenderer.render(this.scene, this.camera)
     this.declutterLabels()
+  }
+
+  /** Rename the instrument labels (language switch); their sizes are measured again. */
+  setInstrumentNames(names: Record<string, string>): void {
+    this.rig.setInstrumentNames(names)
+    this.labelSizes = new WeakMap()
   }
 
   /**

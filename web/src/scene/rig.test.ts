@@ -322,3 +322,18 @@ describe('dispose', () => {
     expect(rig.root.children.length).toBe(0)
   })
 })
+
+describe('instrument labels', () => {
+  it('are renamed in place when the language changes, keeping their cell numbers', () => {
+    const rig = new RobotRig(doc2, { label: domLabel, instrumentNames: { robotic_arm: '机械臂', radio_antenna: '无线电天线', solar_panel: '太阳能电池板' } })
+    const cells = Object.keys((doc2.input as unknown as { layout: Record<string, string> }).layout).map(Number).sort()
+    expect(rig.instrumentLabels.map((l) => (l.userData as { cell: number }).cell).sort()).toEqual(cells)
+    expect(rig.instrumentLabels.some((l) => l.element.textContent?.includes('机械臂'))).toBe(true)
+    rig.setInstrumentNames({ robotic_arm: 'robotic arm', radio_antenna: 'radio antenna', solar_panel: 'solar panel' })
+    const texts = rig.instrumentLabels.map((l) => l.element.textContent ?? '')
+    expect(texts.join(' ')).not.toMatch(/[\u4e00-\u9fff]/)
+    for (const l of rig.instrumentLabels) expect(l.element.textContent).toContain(`#${(l.userData as { cell: number }).cell}`)
+    expect(texts.some((x) => x.startsWith('robotic arm'))).toBe(true)
+    rig.dispose()
+  })
+})

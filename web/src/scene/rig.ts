@@ -282,6 +282,14 @@ export class RobotRig {
     return lo
   }
 
+  /** Rename the instrument labels (the language was switched). */
+  setInstrumentNames(names: Record<string, string>): void {
+    for (const lab of this.instrumentLabels) {
+      const { key, cell } = lab.userData as { key: string; cell: number }
+      lab.element.innerHTML = instrumentLabelHtml(names, key, cell)
+    }
+  }
+
   /** Show or hide groups of annotations. */
   setAnnotations(a: Partial<Annotations>): void {
     this.annotations = { ...this.annotations, ...a }
@@ -553,8 +561,9 @@ export class RobotRig {
       block.name = `instrument-${inst.cell}-${inst.key}`
       toView([inst.centerF[0], inst.centerF[1], d / 2 + e / 2], block.position)
       this.body.add(block)
-      const lab = makeLabel(`${escapeHtml(names[inst.key] ?? inst.key)} <small>#${inst.cell}</small>`, 'label-instrument', 'instruments', block)
+      const lab = makeLabel(instrumentLabelHtml(names, inst.key, inst.cell), 'label-instrument', 'instruments', block)
       if (lab) {
+        lab.userData = { key: inst.key, cell: inst.cell }
         lab.position.set(0, (e / 2 + 10) * VIEW_SCALE, 0)
         lab.center.set(0.5, 1)
         this.instrumentLabels.push(lab)
@@ -615,6 +624,10 @@ type MakeLabel = (html: string, cls: string, group: keyof Annotations, parent: O
 function clampIndex(index: number, count: number): number {
   if (!Number.isFinite(index)) return 0
   return Math.min(Math.max(Math.floor(index), 0), count - 1)
+}
+
+function instrumentLabelHtml(names: Record<string, string>, key: string, cell: number): string {
+  return `${escapeHtml(names[key] ?? key)} <small>#${cell}</small>`
 }
 
 function escapeHtml(s: string): string {

@@ -24,7 +24,7 @@ const props = withDefaults(
   defineProps<{ result: ResultDocument; design?: DesignInput; mode?: 'walk' | 'pose'; highlightTime?: number }>(),
   { mode: 'walk', design: undefined, highlightTime: undefined },
 )
-const { t, te } = useI18n()
+const { t, te, locale } = useI18n()
 
 const canvasEl = ref<HTMLCanvasElement | null>(null)
 const labelEl = ref<HTMLElement | null>(null)
@@ -228,6 +228,10 @@ watch(() => props.highlightTime, (h) => {
   clock = { time: Math.min(Math.max(h, 0), tEnd.value), playing: false }
   playing.value = false
   seek(h)
+})
+watch(locale, () => {
+  scene.value?.setInstrumentNames(instrumentNames())
+  dirty = true
 })
 watch(follow, (f) => {
   if (scene.value) scene.value.follow = f
