@@ -130,3 +130,8 @@ export function gravityFigures(r: ResultDoc): GravityFigures {
     peak_torque_Nm: peakAbs(r.summary.peak_abs_joint_torque_Nm),
   };
 }
+
+/** i18n key of a run status for display (the status code itself stays in data attributes). */
+export function statusKey(status: string): string {
+  return ({ completed: "result.completed", fell: "result.statusFell", unreachable: "result.statusUnreachable" } as Record<string, string>)[status] ?? "result.status";
+}

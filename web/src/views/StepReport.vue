@@ -1,5 +1,6 @@
 <script setup lang="ts">
 import { computed } from "vue";
+import { statusKey } from "../model/result";
 import { useI18n } from "vue-i18n";
 import KatexFormula from "../components/common/KatexFormula.vue";
 import RichText from "../components/common/RichText.vue";
@@ -94,11 +95,11 @@ async function downloadPdf() {
       <tr><th>{{ $t("legs.material") }}</th><td>{{ name(state.doc.legs.material, MATERIALS) }}, {{ $t(`legs.${state.doc.legs.section.type}`) }}, L₁ = {{ state.doc.legs.L1_mm }} mm, L₂ = {{ state.doc.legs.L2_mm }} mm</td></tr>
       <tr><th>{{ $t("env.slope") }}</th><td>{{ state.doc.slope_deg }}°, {{ $t(`env.${state.doc.gravity.environment}`) }}</td></tr>
       <tr><th>{{ $t("gait.trajectory") }}</th><td>{{ $t(`gait.${state.doc.swing_trajectory}`) }}</td></tr>
-      <tr><th>{{ $t("steps.instruments") }}</th><td>{{ Object.entries(state.doc.layout).map(([c, k]) => `${c}: ${name(k, INSTRUMENTS)}`).join("，") }}</td></tr>
+      <tr><th>{{ $t("steps.instruments") }}</th><td>{{ Object.entries(state.doc.layout).map(([c, k]) => `${c}: ${name(k, INSTRUMENTS)}`).join(locale === "en" ? "; " : "；") }}</td></tr>
     </table>
     <template v-if="r">
       <h3>{{ $t("report.results") }}</h3>
-      <p>{{ $t("result.status") }}: {{ r.status }} · M_tot = {{ formatNumber(r.summary.masses_kg.total) }} kg · s̄ = {{ formatNumber(r.summary.s_bar) }}</p>
+      <p>{{ $t("result.status") }}: {{ $t(statusKey(r.status)) }} · M_tot = {{ formatNumber(r.summary.masses_kg.total) }} kg · s̄ = {{ formatNumber(r.summary.s_bar) }}</p>
       <KatexFormula v-if="r.status === 'completed'" :tex="sbarLatex(r.summary.stages)" />
       <svg v-if="marginPlot" viewBox="0 0 600 210" width="600" data-testid="report-margin-plot" role="img" aria-label="σ(t)">
         <rect x="40" y="10" width="540" height="160" fill="none" stroke="#94a3b8" />

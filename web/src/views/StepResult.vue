@@ -6,6 +6,7 @@ import RichText from "../components/common/RichText.vue";
 import WalkSlot from "../components/common/WalkSlot.vue";
 import CompareGravity from "../components/steps/CompareGravity.vue";
 import SharePanel from "../components/steps/SharePanel.vue";
+import { statusKey } from "../model/result";
 import { useI18n } from "vue-i18n";
 import { finish, quizPoints, state } from "../stores/experiment";
 
@@ -18,7 +19,7 @@ const total = computed(() => state.finished?.grade ?? null);
 
 <template>
   <section class="step" v-if="r">
-    <p>{{ $t("result.status") }}: <b data-testid="run-status">{{ r.status }}</b></p>
+    <p>{{ $t("result.status") }}: {{ $t(statusKey(r.status)) }} (<b data-testid="run-status">{{ r.status }}</b>)</p>
     <template v-if="r.status !== 'completed'">
       <RunOutcome :result="r" />
       <h3 data-testid="instant-heading">{{ r.status === "unreachable" ? $t("result.atUnreachable") : $t("result.atInstant") }}</h3>

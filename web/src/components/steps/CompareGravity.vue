@@ -5,7 +5,7 @@ import { ref } from "vue";
 import { formatNumber } from "../../model/units";
 import * as API from "../../api";
 import { cloneDocument, requestDocument } from "../../model/document";
-import { gravityFigures, type GravityFigures } from "../../model/result";
+import { gravityFigures, statusKey, type GravityFigures } from "../../model/result";
 import { PLOT_STRIDE, state, withBusy } from "../../stores/experiment";
 
 const ENVS = ["moon", "mars", "earth"] as const;
@@ -53,7 +53,7 @@ const diff = (env: string, key: keyof GravityFigures, d = 2) => {
       <tbody>
         <tr>
           <th>{{ $t("result.status") }}</th>
-          <td v-for="e in ENVS" :key="e" :class="{ bad: rows[e]?.status !== 'completed' }">{{ rows[e]?.status }}</td>
+          <td v-for="e in ENVS" :key="e" :class="{ bad: rows[e]?.status !== 'completed' }">{{ rows[e] ? $t(statusKey(rows[e].status)) : "" }}</td>
         </tr>
         <tr>
           <th>{{ $t("compare.zmp") }} [mm]</th>
