@@ -195,7 +195,7 @@ def _vertical_to_B(f_z: np.ndarray, k_f: float) -> np.ndarray:
     return np.stack([k_f * f_z + 0.0, np.zeros_like(f_z), f_z], axis=-1)
 
 
-# SPEC §4.23 — three-foot support: batched 3×3 solve
+# SPEC §4.23 — three-foot support: barycentric weights of the 3×3 system
 def contact_forces_three(feet_B, swing_leg, p_c, M_tot, g, k_f) -> np.ndarray:
     """Vertical forces of the three support feet (SPEC §4.23); the swing foot gets 0.
 
@@ -242,7 +242,7 @@ def _barycentric(feet_B: np.ndarray, idx: np.ndarray, p_c: np.ndarray, k_f: floa
     return w / w.sum(axis=1, keepdims=True)
 
 
-# SPEC §4.24 — four-foot support: batched 7×7 KKT solve
+# SPEC §4.24 — four-foot support: the batched 7×7 KKT solve (cross-check of the closed form)
 def contact_forces_four_kkt(feet_B, p_c, M_tot, g, k_f) -> np.ndarray:
     """Vertical forces minimising the guide's Phi under the three balances (SPEC §4.24, KKT).
 
@@ -272,7 +272,7 @@ def contact_forces_four_kkt(feet_B, p_c, M_tot, g, k_f) -> np.ndarray:
     return np.linalg.solve(K, rhs[..., None])[:, :4, 0]
 
 
-# SPEC §4.24 — explicit null-space form (cross-check of the KKT solve)
+# SPEC §4.24 — explicit null-space form (what contact_forces uses)
 def contact_forces_four_nullspace(feet_B, p_c, M_tot, g, k_f) -> np.ndarray:
     """Four-foot forces by ``f = f_p + zeta n`` with ``n`` spanning ker A (SPEC §4.24).
 
