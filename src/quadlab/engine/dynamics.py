@@ -239,7 +239,7 @@ def _barycentric(feet_B: np.ndarray, idx: np.ndarray, p_c: np.ndarray, k_f: floa
     # w_i ∝ area(p, v_j, v_k) for (i, j, k) cyclic
     cross = du * np.roll(dy, -1, axis=1) - dy * np.roll(du, -1, axis=1)   # area(p, v_i, v_{i+1})
     w = np.roll(cross, -1, axis=1)                               # area(p, v_{i+1}, v_{i+2})
-    return w / w.sum(axis=1, keepdims=True)
+    return w / (w @ np.ones(3))[:, None]
 
 
 # SPEC §4.24 — four-foot support: the batched 7×7 KKT solve (cross-check of the closed form)
@@ -313,7 +313,7 @@ def _four_nullspace(feet_B: np.ndarray, p_c: np.ndarray, M_tot: float, g: float,
     f_p = np.zeros((n, 4))
     f_p[:, :3] = _barycentric(feet_B, np.broadcast_to(np.arange(3), (n, 3)), p_c, k_f) * (M_tot * g)
     Ln = nvec @ LAMBDA                                            # Λ symmetric
-    zeta = -(Ln * f_p).sum(axis=1) / (Ln * nvec).sum(axis=1)
+    zeta = -np.einsum("ni,ni->n", Ln, f_p) / np.einsum("ni,ni->n", Ln, nvec)
     return f_p + zeta[:, None] * nvec
 
 

@@ -14,6 +14,8 @@ import numpy as np
 from .dynamics import force_in_F, gravity_torques, jacobian_torques
 from .stability import support_margin
 
+ONES4 = np.ones(4)  # sums over the four legs (a matrix product beats a short-axis reduction)
+
 __all__ = [
     "extensions",
     "slope_zmp",
@@ -195,13 +197,14 @@ def min_norm_forces(feet_B, active, p_c, F_req) -> np.ndarray:
         Forces [N]; zeros for the swing leg.
     """
     w = active.astype(float)                                                # (n, 4)
-    m = w.sum(axis=1)                                                       # (n,)
+    m = w @ ONES4                                                           # (n,)
     r = feet_B - p_c[:, None, :]
     r_bar = np.einsum("ni,nik->nk", w, r) / m[:, None]                      # (n, 3)
     d = (r - r_bar[:, None, :]) * w[..., None]
     dx, dy, dz = d[..., 0], d[..., 1], d[..., 2]
-    sxx, syy, szz = (dx * dx).sum(1), (dy * dy).sum(1), (dz * dz).sum(1)
-    sxy, sxz, syz = (dx * dy).sum(1), (dx * dz).sum(1), (dy * dz).sum(1)
+    # sums over the legs as products with ones: numpy's reductions along a short axis are ~10× slower
+    sxx, syy, szz = (dx * dx) @ ONES4, (dy * dy) @ ONES4, (dz * dz) @ ONES4
+    sxy, sxz, syz = (dx * dy) @ ONES4, (dx * dz) @ ONES4, (dy * dz) @ ONES4
     # J = [[a, e, f], [e, b, h], [f, h, c]] = Σ(‖d‖² I − d dᵀ), solved by its adjugate
     a, b, c = syy + szz, sxx + szz, sxx + syy
     e, f, h = -sxy, -sxz, -syz
@@ -456,7 +459,7 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
 
     # E5 — diagnostics of the textbook forces (§5.5)
     vertical_negative = np.any((f_B[..., 2] < 0.0) & active, axis=1)
-    horizontal_residual = f_B[..., 0].sum(axis=1)
+    horizontal_residual = f_B[..., 0] @ ONES4
 
     null = lift_off
     ts = {

@@ -138,6 +138,7 @@ def whole_body_com(O: np.ndarray, phi: np.ndarray, Q: np.ndarray, K: np.ndarray,
         Whole-body CoM in ΣB [m].
     """
     p_G = O + rotate_pitch(p_G_F, phi)
-    sum_L1 = 0.5 * (Q + K).sum(axis=1)
-    sum_L2 = 0.5 * (K + P).sum(axis=1)
+    # sums over the legs by einsum: numpy's reductions along a short axis are ~10× slower
+    sum_L1 = 0.5 * np.einsum("nik->nk", Q + K)
+    sum_L2 = 0.5 * np.einsum("nik->nk", K + P)
     return (m_G * p_G + m1 * sum_L1 + m2 * sum_L2) / (m_G + 4.0 * (m1 + m2))
