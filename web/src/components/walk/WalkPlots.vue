@@ -191,6 +191,19 @@ defineExpose({ setCursor, resize })
   gap: 8px 12px;
   margin-top: 8px;
 }
+/* On a wide page: three plots in the first row and the last two sharing the second one (no hole). */
+@media (min-width: 1260px) {
+  .walk-plots {
+    grid-template-columns: repeat(6, 1fr);
+  }
+  .walk-plot {
+    grid-column: span 2;
+  }
+  .walk-plot:nth-child(4):nth-last-child(2),
+  .walk-plot:nth-child(5):last-child {
+    grid-column: span 3;
+  }
+}
 .walk-plot {
   margin: 0;
   border: 1px solid #d8dee6;
