@@ -6,6 +6,7 @@ import ProgressBar from "./components/common/ProgressBar.vue";
 import RunOutcome from "./components/common/RunOutcome.vue";
 import { LOCALES, type Locale } from "./i18n";
 import { INPUT_STEPS, STEP_IDS, stepNumber, type StepId } from "./model/steps";
+import { stripSpecRefs } from "./model/studentText";
 import { back, markOpened, saveAndNext, state, stepErrors } from "./stores/experiment";
 import StepDynamics from "./views/StepDynamics.vue";
 import StepEnvironment from "./views/StepEnvironment.vue";
@@ -82,7 +83,7 @@ watch(current, (s) => void markOpened(s));
   <main>
     <h2 data-testid="step-title">{{ stepNumber(current) }}. {{ $t(`steps.${current}`) }}</h2>
     <p v-if="state.error" class="error banner" role="alert" data-testid="api-error">
-      {{ locale === "en" ? state.error.message_en : state.error.message }}
+      {{ stripSpecRefs(locale === "en" ? state.error.message_en : state.error.message) }}
     </p>
     <RunOutcome v-if="state.lastStop && INPUT_STEPS.includes(current)" :result="state.lastStop" reminder />
     <component :is="VIEWS[current]" :data-testid="`view-${current}`" />

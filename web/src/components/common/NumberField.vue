@@ -1,4 +1,5 @@
 <script setup lang="ts">
+import { stripSpecRefs } from "../../model/studentText";
 // A numeric input validated as typed: the range is shown, the error sits next to the field.
 import { computed } from "vue";
 import { useI18n } from "vue-i18n";
@@ -40,7 +41,7 @@ function onInput(ev: Event) {
     </div>
     <small :id="`${id}-range`" class="range" v-if="range">{{ $t("field.range", { r: rangeText(range) }) }}</small>
     <small v-for="e in errors" :key="e.code + e.message" class="error" role="alert" :data-testid="`error-${tid}`">
-      {{ locale === "en" ? e.message_en : e.message }}
+      {{ stripSpecRefs(locale === "en" ? e.message_en : e.message) }}
     </small>
   </div>
 </template>
