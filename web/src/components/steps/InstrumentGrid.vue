@@ -68,7 +68,7 @@ const placedCount = computed(() => new Set(Object.values(state.doc.layout)).size
         @click="selected = selected === k ? null : k"
       >
         <span class="icon" :style="{ background: INSTRUMENTS[k].color }">{{ INSTRUMENTS[k].icon }}</span> {{ name(k) }} · {{ INSTRUMENTS[k].mass_kg }} kg
-        <small v-if="placedCell(k)"> → {{ $t("instruments.cell", { n: placedCell(k) }) }}</small>
+        <small v-if="placedCell(k)" style="white-space: nowrap"> → {{ $t("instruments.cell", { n: placedCell(k) }) }}</small>
       </button>
       <p v-if="selected" class="hint" data-testid="instrument-selected">{{ $t("instruments.selected", { name: name(selected) }) }}</p>
       <p data-testid="placed-count">{{ $t("instruments.placed", { n: placedCount }) }}</p>
