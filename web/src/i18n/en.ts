@@ -128,6 +128,7 @@ export default {
     slip: "Slip verdict (extension E1)",
     slipYes: "Required friction μ_req = {req} exceeds μ = {mu}: the feet would slide (first at t = {t} s).",
     slipNo: "Required friction μ_req = {req} does not exceed μ = {mu}: the feet do not slide.",
+    slipLimit: "Standing still on a slope needs μ ≥ tan θ: μ = {mu} holds at most a slope of arctan μ = {lim}°, and this slope is {theta}°. The textbook contact forces assume saturated friction (fₓ = k_f f_z) and leave the horizontal force unbalanced, so they ask for friction the feet cannot supply.",
     slipWhy: "The textbook model only asks the ZMP to stay inside the support polygon; E1 also asks every contact force to stay inside its friction cone.",
     hip: "hip",
     knee: "knee",

@@ -128,6 +128,7 @@ export default {
     slip: "打滑判定（扩展 E1）",
     slipYes: "所需摩擦系数 μ_req = {req} 大于 μ = {mu}：足端会打滑（首次在 t = {t} s）。",
     slipNo: "所需摩擦系数 μ_req = {req} 不超过 μ = {mu}：足端不打滑。",
+    slipLimit: "静止站在坡上需要 μ ≥ tan θ：μ = {mu} 最多能支撑 arctan μ = {lim}° 的坡，本实验坡度为 {theta}°。教材的接触力假设摩擦总是饱和（fₓ = k_f f_z），并且不平衡水平力，所以它给出的力是脚下摩擦提供不了的。",
     slipWhy: "教材模型只要求 ZMP 在支撑多边形内；E1 还要求每只脚的接触力在摩擦锥内。",
     hip: "髋",
     knee: "膝",

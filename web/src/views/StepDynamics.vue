@@ -10,6 +10,8 @@ const ext = computed(() => (state.result?.extensions.summary ?? {}) as Record<st
 const textbook = computed(() => state.result?.summary.peak_abs_joint_torque_Nm ?? null);
 const actuator = computed(() => (ext.value.peak_abs_actuator_torque_Nm as number[][] | null) ?? null);
 const f = (v: unknown, d?: number) => formatAny(v, d === undefined ? {} : { decimals: d });
+// standing still on a slope needs μ ≥ tan θ: the steepest slope friction μ can hold is arctan μ
+const holdLimitDeg = computed(() => (Math.atan(Number(state.doc.gait.mu)) * 180) / Math.PI);
 </script>
 
 <template>
@@ -37,6 +39,7 @@ const f = (v: unknown, d?: number) => formatAny(v, d === undefined ? {} : { deci
       <template v-if="ext.slip_any">{{ $t("dyn.slipYes", { req: f(ext.mu_required_max), mu: state.doc.gait.mu, t: f(ext.first_slip_t_s, 2) }) }}</template>
       <template v-else>{{ $t("dyn.slipNo", { req: f(ext.mu_required_max), mu: state.doc.gait.mu }) }}</template>
     </p>
+    <p data-testid="slip-limit">{{ $t("dyn.slipLimit", { mu: state.doc.gait.mu, lim: f(holdLimitDeg, 2), theta: state.doc.slope_deg }) }}</p>
     <p class="muted">{{ $t("dyn.slipWhy") }}</p>
     <QuestionList step="dynamics" />
   </section>
