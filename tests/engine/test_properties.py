@@ -179,6 +179,7 @@ def as_float(x) -> np.ndarray:
 
 
 NULLABLE_AT_LIFT_OFF = {"zmp_mm", "margin_mm"}
+E3_NULLABLE = {"zmp_slope_mm", "margin_slope_plane_mm", "mu_required"}
 EXT_NULLABLE = {"zmp_slope_mm", "margin_slope_plane_mm", "mu_required", "qp_contact_force_B_N",
                 "actuator_torque_Nm", "slip", "qp_feasible", "unilateral_ok"}
 
@@ -220,12 +221,20 @@ def check_document(inp: dict, out: dict) -> None:
     want = sorted(set(range(0, last + 1, m)) | ({last} if last >= 0 else set()))
     assert idx.tolist() == want
 
-    # finiteness; nulls only at a lift-off sample (which is then the last one)
+    # finiteness; nulls only at a lift-off sample (which is then the last one), and the E3 values
+    # where the slope-ZMP denominator z̈_c + g − ẍ_c tanθ is not positive (SPEC §5.3)
     lift_off = summary["first_exit"] is not None and summary["first_exit"]["reason"] == "lift_off"
+    e3_null = np.zeros(n_s, dtype=bool)
+    if n_s and "com_acc_mm_s2" in arrays:
+        acc = arrays["com_acc_mm_s2"].reshape(n_s, 3) / 1e3
+        theta = np.radians(float(doc["input"]["slope_deg"]))
+        e3_null = acc[:, 2] + float(doc["input"]["gravity"]["g_mps2"]) - acc[:, 0] * np.tan(theta) <= 0
     for key, a in arrays.items():
         if n_s == 0:
             continue
         bad = ~np.isfinite(a.reshape(n_s, -1)).all(axis=1)
+        if key in E3_NULLABLE:
+            bad &= ~e3_null
         if lift_off and (key in NULLABLE_AT_LIFT_OFF or key in EXT_NULLABLE):
             assert not bad[:-1].any(), key
         else:
