@@ -2,9 +2,9 @@
 import { computed, watch, type Component } from "vue";
 import { useI18n } from "vue-i18n";
 import BusyOverlay from "./components/common/BusyOverlay.vue";
+import LanguageSwitch from "./components/common/LanguageSwitch.vue";
 import ProgressBar from "./components/common/ProgressBar.vue";
 import RunOutcome from "./components/common/RunOutcome.vue";
-import { LOCALES, type Locale } from "./i18n";
 import { INPUT_STEPS, STEP_IDS, stepNumber, type StepId } from "./model/steps";
 import { stripSpecRefs } from "./model/studentText";
 import { back, markOpened, saveAndNext, state, stepErrors } from "./stores/experiment";
@@ -52,10 +52,6 @@ const nextBlocked = computed(
     (current.value === "result" && state.result?.status !== "completed"),
 );
 
-function setLocale(l: Locale) {
-  locale.value = l;
-  document.documentElement.lang = l;
-}
 watch(current, (s) => void markOpened(s));
 </script>
 
@@ -65,19 +61,7 @@ watch(current, (s) => void markOpened(s));
       <h1>{{ $t("app.title") }}</h1>
       <small class="muted">{{ $t("app.subtitle") }}</small>
     </div>
-    <div class="lang" role="group" :aria-label="$t('app.language')">
-      <button
-        v-for="l in LOCALES"
-        :key="l"
-        type="button"
-        :class="{ active: locale === l }"
-        :aria-pressed="locale === l"
-        :data-testid="`lang-${l}`"
-        @click="setLocale(l)"
-      >
-        {{ l === "zh-CN" ? "中文" : "English" }}
-      </button>
-    </div>
+    <LanguageSwitch />
   </header>
   <ProgressBar class="no-print" />
   <main>

@@ -4,7 +4,7 @@
 import { computed, reactive, ref } from "vue";
 import { useI18n } from "vue-i18n";
 import { ApiError } from "../api/client";
-import { LOCALES, type Locale } from "../i18n";
+import LanguageSwitch from "../components/common/LanguageSwitch.vue";
 import { rangeText } from "../model/validate";
 import { UNITS } from "../model/units";
 import { classResults, createClass, type ClassCreated, type ClassResults } from "./api";
@@ -13,10 +13,6 @@ import { emptyForm, loadToken, resultRows, saveToken, SETTING_FIELDS, settingsBo
 const { locale, t } = useI18n();
 const tid = (field: string) => field.replace(/\./g, "-");
 
-function setLocale(l: Locale) {
-  locale.value = l;
-  document.documentElement.lang = l;
-}
 const studentHref = computed(() => (locale.value === "en" ? "/?lang=en" : "/"));
 const bi = (m: { message: string; message_en: string }) => (locale.value === "en" ? m.message_en : m.message);
 
@@ -106,19 +102,7 @@ function openCreated() {
     </div>
     <div class="row">
       <a :href="studentHref" class="to-student" data-testid="teacher-to-student">{{ $t("teacher.toStudent") }}</a>
-      <div class="lang" role="group" :aria-label="$t('app.language')">
-        <button
-          v-for="l in LOCALES"
-          :key="l"
-          type="button"
-          :class="{ active: locale === l }"
-          :aria-pressed="locale === l"
-          :data-testid="`lang-${l}`"
-          @click="setLocale(l)"
-        >
-          {{ l === "zh-CN" ? "中文" : "English" }}
-        </button>
-      </div>
+      <LanguageSwitch />
     </div>
   </header>
   <main data-testid="teacher-page">
