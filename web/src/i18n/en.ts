@@ -121,6 +121,8 @@ export default {
     sbar: "Relative average stability margin s̄",
     formula: "from your own phase means",
     points: "Stability points",
+    rServer: "engine result",
+    incircle: "Incircle radius r_k of each stage's support triangle (a, b, c: horizontal distances between the three support feet)",
   },
   dyn: {
     textbook: "Textbook model peak joint torques",

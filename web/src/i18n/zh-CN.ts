@@ -121,6 +121,8 @@ export default {
     sbar: "相对平均稳定裕度 s̄",
     formula: "用你的各相平均裕度计算",
     points: "稳定性得分",
+    rServer: "引擎计算结果",
+    incircle: "各阶段支撑三角形的内切圆半径 r_k（a、b、c：三只支撑脚之间的水平距离）",
   },
   dyn: {
     textbook: "教材模型关节力矩峰值",

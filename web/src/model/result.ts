@@ -13,6 +13,8 @@ export interface StageResult {
   body_target_mm: Vec3;
   s_max_mm: number;
   step_length_mm: number;
+  swing_foot_start_mm: Vec3;
+  swing_foot_end_mm: Vec3;
   incircle_radius_mm: number;
   mean_margin_support_mm: number | null;
   mean_margin_swing_mm: number | null;
