@@ -21,6 +21,7 @@ import {
   CURSOR_ID,
   cursorPatch,
   jointAnglesOption,
+  marginAxisMax,
   marginOption,
   phaseBands,
   plotAvailable,
@@ -113,6 +114,10 @@ describe('time plots', () => {
     expect(means[2][1]).toBeNull()
     expect(means[3]).toEqual([st.t_swing_start_s, st.mean_margin_swing_mm])
     expect(cursorOf(opt).markLine.data).toEqual([{ xAxis: 12.5 }])
+    // head room for the phase labels: σ in [70, 300] -> 300 + 0.15·230 = 334.5 -> 350 mm
+    expect(opt.yAxis.max).toBe(marginAxisMax)
+    expect(marginAxisMax({ min: 70, max: 300 })).toBe(350)
+    expect(marginAxisMax({ min: -10, max: 100 })).toBe(150) // 100 + 16.5 -> 150
   })
 
   it('margin: marks the first exit of a fall at its time and σ', () => {

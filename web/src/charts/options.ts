@@ -236,7 +236,15 @@ export function marginOption(doc: ResultDocument, t0 = 0, names: ChartNames = DE
     means.push([b.start, b.meanMargin], [b.end, b.meanMargin], [b.end, null])
   }
   series.push({ ...lineSeries(names.meanMargin, means, '#555555', true), sampling: undefined })
+  // Head room above the largest σ so the phase labels (SU1, BL …, insideTop) sit above the curve.
+  opt.yAxis = { ...(opt.yAxis as Opt), max: marginAxisMax }
   return withLegend(opt)
+}
+
+/** Top of the σ axis: 15 % of the data range above the largest σ, rounded up to 50 mm. */
+export function marginAxisMax(extent: { min: number; max: number }): number {
+  const range = Math.max(extent.max - extent.min, 1)
+  return Math.ceil((extent.max + 0.15 * range) / 50) * 50
 }
 
 /**

@@ -49,4 +49,8 @@ const incircles = computed(() => {
 .incircle-server {
   white-space: nowrap;
 }
+.incircle-server :deep(.formula) {
+  display: inline-block;
+  margin: 0 0 0 0.3em;
+}
 </style>
