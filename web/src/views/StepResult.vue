@@ -19,7 +19,11 @@ const total = computed(() => state.finished?.grade ?? null);
 
 <template>
   <section class="step" v-if="r">
-    <p>{{ $t("result.status") }}: {{ $t(statusKey(r.status)) }} (<b data-testid="run-status">{{ r.status }}</b>)</p>
+    <p>
+      {{ $t("result.status") }}:
+      <template v-if="$t(statusKey(r.status)) !== r.status">{{ $t(statusKey(r.status)) }} (<b data-testid="run-status">{{ r.status }}</b>)</template>
+      <b v-else data-testid="run-status">{{ r.status }}</b>
+    </p>
     <template v-if="r.status !== 'completed'">
       <RunOutcome :result="r" />
       <h3 data-testid="instant-heading">{{ r.status === "unreachable" ? $t("result.atUnreachable") : $t("result.atInstant") }}</h3>
