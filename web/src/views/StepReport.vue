@@ -24,57 +24,33 @@ const name = (k: string, tab: Record<string, { zh: string; en: string }>) => (lo
 
 const printPage = () => window.print();
 
+/**
+ * The PDF is the report page itself, rendered to an image page by page (html2canvas), so it has
+ * both languages, the formulas and the plot exactly as printed; jsPDF's own fonts have no CJK glyphs.
+ */
 async function downloadPdf() {
-  const { jsPDF } = await import("jspdf");
-  const pdf = new jsPDF({ unit: "mm", format: "a4" });
-  const d = state.doc;
-  let y = 15;
-  const line = (s: string, size = 10) => {
-    pdf.setFontSize(size);
-    pdf.text(s, 15, y);
-    y += size * 0.5 + 1.5;
-  };
-  // Latin text only: jsPDF's built-in fonts have no CJK glyphs (the printed page has both languages).
-  line("quadlab - low-gravity quadruped virtual lab: experiment report", 14);
-  line(`Student: ${state.student.name} (${state.student.number})   Generated: ${when} UTC`);
-  line("Design", 12);
-  line(`Frame: ${d.frame.material}, l = ${d.frame.length_mm} mm, w = ${d.frame.width_mm} mm`);
-  line(`Legs: ${d.legs.material}, ${JSON.stringify(d.legs.section)}, L1 = ${d.legs.L1_mm} mm, L2 = ${d.legs.L2_mm} mm`);
-  line(`Slope ${d.slope_deg} deg, gravity ${d.gravity.environment}${d.gravity.environment === "custom" ? ` (${d.gravity.g_mps2} m/s2)` : ""}, trajectory ${d.swing_trajectory}`);
-  line(`Layout: ${Object.entries(d.layout).map(([c, k]) => `${c}:${k}`).join(", ")}`);
-  if (r.value) {
-    const s = r.value.summary;
-    line("Results", 12);
-    line(`Status: ${r.value.status}   s_bar = ${formatNumber(s.s_bar)}   stability points = ${s.score.stability_points_rounded}`);
-    line(`Masses [kg]: plate ${formatNumber(s.masses_kg.frame_plate)}, instruments ${formatNumber(s.masses_kg.instruments)}, thigh ${formatNumber(s.masses_kg.thigh)}, shank ${formatNumber(s.masses_kg.shank)}, total ${formatNumber(s.masses_kg.total)}`);
-    line(`Frame CoM F [mm]: (${s.frame_com_F_mm.map((v) => formatNumber(v, { decimals: 2 })).join(", ")})`);
-    for (const st of s.stages)
-      line(`Stage ${st.index} ${st.name}: S_x = ${formatNumber(st.step_length_mm, { decimals: 1 })} mm, r = ${formatNumber(st.incircle_radius_mm, { decimals: 1 })} mm, mean margins ${formatNumber(st.mean_margin_support_mm, { decimals: 1 })} / ${formatNumber(st.mean_margin_swing_mm, { decimals: 1 })} mm`);
-    if (s.first_exit) line(`Fell: phase ${s.first_exit.phase_label}, t = ${formatNumber(s.first_exit.t_s, { decimals: 2 })} s, margin ${formatNumber(s.first_exit.margin_mm)} mm`);
-    if (s.unreachable) line(`Unreachable: leg ${s.unreachable.leg}, phase ${s.unreachable.phase_label}, t = ${formatNumber(s.unreachable.t_s, { decimals: 2 })} s, ${s.unreachable.reason}`);
-    const mp = plotPoints((r.value.timeseries.t_s ?? []) as number[], (r.value.timeseries.margin_mm ?? []) as (number | null)[], { x: 15, y: y + 2, w: 180, h: 45 });
-    line("Stability margin sigma(t) [mm]", 11);
-    pdf.setDrawColor(37, 99, 235);
-    for (let i = 1; i < mp.pts.length; i++) pdf.line(mp.pts[i - 1][0], mp.pts[i - 1][1], mp.pts[i][0], mp.pts[i][1]);
-    pdf.setDrawColor(0);
-    pdf.rect(15, y, 180, 47);
-    pdf.setFontSize(7);
-    for (const k of axisTicks(mp.t0, mp.t1, 15, 180, 8)) {
-      pdf.line(k.pos, y + 47, k.pos, y + 48.5);
-      pdf.text(formatNumber(k.value), k.pos, y + 51, { align: "center" });
-    }
-    pdf.text("t [s]", 195, y + 51, { align: "right" });
-    y += 56;
-  }
-  line("Answers", 12);
-  state.questions.forEach((q, i) => {
-    if (y > 280) {
-      pdf.addPage();
-      y = 15;
-    }
-    line(`${i + 1}. [${q.id}] ${q.submitted ? `${q.points ?? 0}/5, answer ${formatAny(q.answer)}` : "not answered"}`, 9);
+  const [{ jsPDF }, { default: html2canvas }] = await Promise.all([import("jspdf"), import("html2canvas")]);
+  const el = document.querySelector<HTMLElement>('[data-testid="report"]');
+  if (!el) return;
+  const canvas = await html2canvas(el, {
+    scale: 2,
+    backgroundColor: "#ffffff",
+    ignoreElements: (node) => node.classList?.contains("no-print") ?? false,
   });
-  line(`Quiz points: ${state.finished?.quiz_points ?? quizPoints.value} / 60   Grade: ${state.finished?.grade ?? "-"}`, 12);
+  const pdf = new jsPDF({ unit: "mm", format: "a4" });
+  const margin = 10;
+  const width = 210 - 2 * margin;
+  const pxPerMm = canvas.width / width;
+  const pagePx = Math.floor((297 - 2 * margin) * pxPerMm);
+  for (let top = 0, page = 0; top < canvas.height; top += pagePx, page++) {
+    const slice = document.createElement("canvas");
+    slice.width = canvas.width;
+    slice.height = Math.min(pagePx, canvas.height - top);
+    slice.getContext("2d")?.drawImage(canvas, 0, -top);
+    if (page > 0) pdf.addPage();
+    pdf.addImage(slice.toDataURL("image/jpeg", 0.92), "JPEG", margin, margin, width, slice.height / pxPerMm);
+  }
+  pdf.setProperties({ title: t("report.title"), author: `${state.student.name} ${state.student.number}` });
   pdf.save(`quadlab-report-${state.student.number || "design"}.pdf`);
 }
 </script>
