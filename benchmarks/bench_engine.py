@@ -44,15 +44,11 @@ import numpy as np  # noqa: E402
 import plain_pipeline  # noqa: E402
 import quadlab  # noqa: E402
 
-EXAMPLE = Path("/work/shared/spec/examples/example2_centre_column.input.json")
-
-
 def example2() -> dict:
-    if EXAMPLE.is_file():
-        return json.loads(EXAMPLE.read_text())
-    from quadlab.engine.inputs import EXAMPLE_INPUTS  # the embedded §7 inputs
+    """SPEC §7.2's input, as embedded in the package (a test checks it equals the shared vector)."""
+    from quadlab.engine.inputs import example_input
 
-    return copy.deepcopy(EXAMPLE_INPUTS[2])
+    return example_input(2)
 
 
 def with_dt(doc: dict, dt: float, stride: int = 1) -> dict:

@@ -2,6 +2,7 @@
 from __future__ import annotations
 
 import json
+import math
 from pathlib import Path
 
 EXAMPLES = Path(__file__).resolve().parents[1].parent / "shared" / "spec" / "examples"
@@ -24,3 +25,12 @@ def example_input(name: str, **changes) -> dict:
             node = node.setdefault(p, {})
         node[leaf] = value
     return doc
+
+
+def assert_printed(value, printed, sig=5):
+    """``value`` rounds to ``printed`` at ``sig`` significant figures (SPEC §7 prints 5)."""
+    if printed == 0:
+        assert abs(value) < 1e-9
+        return
+    half_ulp = 0.5 * 10 ** (math.floor(math.log10(abs(printed))) - sig + 1)
+    assert abs(value - printed) <= half_ulp * (1 + 1e-9), (value, printed)

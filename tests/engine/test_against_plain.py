@@ -1,7 +1,7 @@
 """Cross-check of ``quadlab.simulate`` against the plain per-sample pipeline of ``benchmarks/``.
 
 1. The plain pipeline (math + lists, written from SPEC.md only) reproduces every value of
-   ``/work/shared/spec/examples/*.expected.json`` to 1e-9 relative and the values SPEC §7 prints
+   ``../shared/spec/examples/*.expected.json`` to 1e-9 relative and the values SPEC §7 prints
    (to the printed digits): this validates it as an independent reference.
 2. ``quadlab.simulate``'s time series and summary equal the plain pipeline's at every sample, to
    1e-9 relative + 1e-9 absolute, for the five example inputs and the triangle / ellipse variants
@@ -23,10 +23,9 @@ import pytest
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import plain_pipeline  # noqa: E402
+import quadlab  # noqa: E402
+from spec_examples import EXAMPLES  # noqa: E402
 
-EXAMPLES = Path("/work/shared/spec/examples")
-if not EXAMPLES.is_dir():  # pragma: no cover - a copy inside the repository, if any
-    EXAMPLES = ROOT / "spec" / "examples"
 NAMES = ["example1_layout1_falls", "example2_centre_column", "example3_level_earth_ellipse",
          "edge_unstable_initial_pose", "edge_unreachable_plan"]
 REL = 1e-9
@@ -217,18 +216,12 @@ EVALUATED = ["com_acc_mm_s2", "zmp_mm", "margin_mm", "contact_force_B_N", "conta
              "joint_torque_Nm"]
 
 
-def _simulate():
-    import quadlab  # the engine under test; a missing engine is a failure, not a skip
-
-    return quadlab.simulate
-
-
 @lru_cache(maxsize=None)
 def simulated(name: str, variant: str) -> dict:
     doc = load_input(name)
     if variant:
         doc["swing_trajectory"] = variant
-    return _simulate()(copy.deepcopy(doc))
+    return quadlab.simulate(copy.deepcopy(doc))
 
 
 def roundoff_atol(key: str, ref: dict, dt: float, g: float) -> float:
@@ -260,7 +253,6 @@ def assert_series_close(got, want, key: str, atol: float = 1e-9) -> None:
 
 @pytest.mark.parametrize("name,variant", CASES)
 def test_simulate_time_series_equals_plain(name, variant):
-    simulate = _simulate()  # noqa: F841 - skip early when absent
     doc = simulated(name, variant)
     ref = plain(name, variant)
     assert doc["status"] == ref["status"]
@@ -298,7 +290,7 @@ def test_simulate_coarse_dt_and_stride_equal_plain():
     """A coarse grid (dt = 0.1 s) with timeseries_stride 7: the kept samples equal plain's."""
     doc = load_input("example2_centre_column")
     doc.update({"dt_s": 0.1, "timeseries_stride": 7})
-    out = _simulate()(copy.deepcopy(doc))
+    out = quadlab.simulate(copy.deepcopy(doc))
     ref = plain_pipeline.run({k: v for k, v in doc.items() if k != "timeseries_stride"})
     n = len(ref["series"]["sample_index"])
     keep = sorted(set(range(0, n, 7)) | {n - 1})

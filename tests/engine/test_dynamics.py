@@ -13,6 +13,7 @@ import pytest
 import sympy as sp
 
 from quadlab.engine import dynamics as dyn
+from spec_examples import EXAMPLES, assert_printed
 
 RNG = np.random.default_rng(20240611)
 
@@ -477,16 +478,6 @@ def test_shape_errors_name_the_expected_shape():
 
 
 # --------------------------------------------------------------------------- full pipeline (SPEC §7)
-EXAMPLES = "/work/shared/spec/examples"
-
-
-def assert_printed(value, printed, sig=5):
-    """``value`` rounds to ``printed`` at ``sig`` significant figures (SPEC §7 prints 5)."""
-    if printed == 0:
-        assert abs(value) < 1e-9
-        return
-    half_ulp = 0.5 * 10 ** (math.floor(math.log10(abs(printed))) - sig + 1)
-    assert abs(value - printed) <= half_ulp * (1 + 1e-9), (value, printed)
 
 
 def _load(name):

@@ -15,6 +15,7 @@ from scipy.optimize import linprog, lsq_linear, minimize
 
 from quadlab.engine import dynamics as dyn
 from quadlab.engine import extensions as ext
+from spec_examples import EXAMPLES, assert_printed
 
 RNG = np.random.default_rng(7)
 M1, M2, L1, L2 = 2.1569, 2.3839, 0.380, 0.420
@@ -431,16 +432,7 @@ def test_shape_error():
 
 
 # --------------------------------------------------------------------------- full pipeline (SPEC §7.5)
-EXAMPLE2 = "/work/shared/spec/examples/example2_centre_column.input.json"
-
-
-def assert_printed(value, printed, sig=5):
-    """``value`` rounds to ``printed`` at ``sig`` significant figures (SPEC §7 prints 5)."""
-    if printed == 0:
-        assert abs(value) < 1e-9
-        return
-    half_ulp = 0.5 * 10 ** (math.floor(math.log10(abs(printed))) - sig + 1)
-    assert abs(value - printed) <= half_ulp * (1 + 1e-9), (value, printed)
+EXAMPLE2 = EXAMPLES / "example2_centre_column.input.json"
 
 
 def _simulate(mu=None):

@@ -25,8 +25,8 @@ pin = pytest.importorskip("pinocchio")
 ROOT = Path(__file__).resolve().parents[2]
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import pinocchio_model  # noqa: E402
+from spec_examples import EXAMPLES  # noqa: E402
 
-EXAMPLES = Path("/work/shared/spec/examples")
 NAMES = ["example1_layout1_falls", "example2_centre_column", "example3_level_earth_ellipse",
          "edge_unstable_initial_pose", "edge_unreachable_plan"]
 

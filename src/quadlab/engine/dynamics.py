@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from .frames import rotate_pitch
+
 __all__ = [
     "friction_ratio",
     "gravity_torques",
@@ -375,10 +377,7 @@ def force_in_F(f_B, phi) -> np.ndarray:
     _check_shape("f_B", f_B, (4, 3), ndim=3)
     if phi.shape != (f_B.shape[0],):
         raise ValueError(f"expected phi with shape ({f_B.shape[0]},), got {phi.shape}")
-    c = np.cos(phi)[:, None]
-    s = np.sin(phi)[:, None]
-    fx, fy, fz = f_B[..., 0], f_B[..., 1], f_B[..., 2]
-    return np.stack([c * fx + s * fz, fy, -s * fx + c * fz], axis=-1)
+    return rotate_pitch(f_B, phi[:, None], inverse=True)
 
 
 # SPEC §4.25 — J = d(^F QP)/d(alpha, beta)

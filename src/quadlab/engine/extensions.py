@@ -12,6 +12,7 @@ from typing import Any
 import numpy as np
 
 from .dynamics import force_in_F, gravity_torques, jacobian_torques
+from .frames import slope_axes
 from .stability import support_margin
 
 ONES4 = np.ones(4)  # sums over the four legs (a matrix product beats a short-axis reduction)
@@ -27,12 +28,6 @@ __all__ = [
     "pyramid_inequalities",
     "solve_friction_qp",
 ]
-
-
-def _slope_axes(theta: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
-    """Unit vectors t (up-slope), y (lateral), n (normal) of SPEC §3.2 in ΣB."""
-    c, s = np.cos(theta), np.sin(theta)
-    return np.array([c, 0.0, s]), np.array([0.0, 1.0, 0.0]), np.array([-s, 0.0, c])
 
 
 def _active_legs(swing_leg: np.ndarray) -> np.ndarray:
@@ -122,7 +117,7 @@ def mu_required(F_req, theta) -> np.ndarray:
     ndarray, shape (n,)
         mu_req [-].
     """
-    t, _, nrm = _slope_axes(theta)
+    t, _, nrm = slope_axes(theta)
     F_req = np.asarray(F_req, dtype=float)
     Fn = F_req @ nrm
     ok = Fn > 0
@@ -228,7 +223,7 @@ def min_norm_forces(feet_B, active, p_c, F_req) -> np.ndarray:
 # SPEC §5.1 — 4-sided friction pyramid in slope axes, f_n >= 0
 def pyramid_inequalities(theta, mu) -> np.ndarray:
     """Rows ``G`` of ``G f <= 0`` for one foot: -f_n, ±f_t - mu f_n, ±f_y - mu f_n; shape (5, 3)."""
-    t, y, nrm = _slope_axes(theta)
+    t, y, nrm = slope_axes(theta)
     return np.stack([-nrm, t - mu * nrm, -t - mu * nrm, y - mu * nrm, -y - mu * nrm])
 
 
@@ -425,7 +420,7 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
     # For a general F_req the lateral pyramid faces add |y·F| <= mu n·F (necessary: sum the
     # faces over the feet; sufficient: the barycentric construction f_i = w_i F_req). It is
     # the same test as §5.1 whenever y_c_dd = 0.
-    _, y_hat, n_hat = _slope_axes(theta)
+    _, y_hat, n_hat = slope_axes(theta)
     with np.errstate(divide="ignore", invalid="ignore"):
         mu_lat = np.where(e3_null, np.nan, np.abs(F_req @ y_hat) / (F_req @ n_hat))
     feasible = ~e3_null & (mu_req <= mu) & (mu_lat <= mu) & inside
@@ -444,8 +439,7 @@ def extensions(t_s, feet_B, p_c, p_c_dd, swing_leg, alpha, beta, phi, f_B, joint
         # report such a sample as infeasible with the minimum-norm fallback, not fail the run.
         feasible[js[~solved]] = False
     f_qp[is_swing] = 0.0
-    _, _, nrm = _slope_axes(theta)
-    f_n = f_qp @ nrm                                                        # (n, 4)
+    f_n = f_qp @ n_hat                                                       # (n, 4)
     unilateral_ok = feasible | np.all((f_n >= 0.0) | is_swing, axis=1)
     f_qp[lift_off] = np.nan
 

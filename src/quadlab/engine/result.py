@@ -35,13 +35,6 @@ def vec(x: np.ndarray, scale: float = 1.0) -> list:
     return (np.asarray(x, dtype=float) * scale).tolist()
 
 
-def opt(x: float | None, scale: float = 1.0) -> float | None:
-    """A scalar that may be missing (no evaluated sample) or NaN → None."""
-    if x is None or not np.isfinite(x):
-        return None
-    return float(x) * scale
-
-
 def nullable(values: np.ndarray, null: np.ndarray) -> np.ndarray:
     """A series whose samples ``null`` are JSON null as a whole (``null``, not ``[null, null, null]``).
 

@@ -11,7 +11,7 @@ from quadlab.engine.design import Design
 from quadlab.engine.frames import hip_offsets
 from quadlab.engine.inputs import validate
 from quadlab.engine.mass import mass_properties
-from quadlab.engine.result import MM, PHASES, decimate, invalid_input, nullable, opt, vec
+from quadlab.engine.result import MM, PHASES, decimate, invalid_input, nullable, vec
 from quadlab.engine.scoring import round_half_away, stability_points
 
 FK_TOL = 1e-9  # m, SPEC §4.12 / §8.1

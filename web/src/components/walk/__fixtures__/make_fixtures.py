@@ -13,7 +13,7 @@ import sys
 import quadlab
 
 HERE = pathlib.Path(__file__).resolve().parent
-EXAMPLES = pathlib.Path("/work/shared/spec/examples") if len(sys.argv) < 2 else pathlib.Path(sys.argv[1])
+EXAMPLES = pathlib.Path(__file__).resolve().parents[5].parent / "shared" / "spec" / "examples" if len(sys.argv) < 2 else pathlib.Path(sys.argv[1])
 CASES = {
     "example2": "example2_centre_column",
     "example1_falls": "example1_layout1_falls",
