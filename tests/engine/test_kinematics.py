@@ -68,7 +68,6 @@ def test_signed_pitch_recovery():
 
 def test_reachability_rules_in_order():
     """§4.11: too far, too near (max(|L1−L2|, 10 mm)), crossed feet (left first, rear leg named)."""
-    OQ = hip_offsets(0.9, 0.6)
     feet = np.array([[[0.45, 0.3, 0], [-0.45, 0.3, 0], [0.45, -0.3, 0], [-0.45, -0.3, 0]]], float)
     qp = np.zeros((1, 4, 3))
     qp[..., 2] = -0.5
@@ -85,7 +84,6 @@ def test_reachability_rules_in_order():
     crossed[0, 3, 0] = 0.45  # right rear foot level with the right front foot
     u = kinematics.first_unreachable(qp, crossed, L1, L2)
     assert (u.reason, u.leg) == ("feet_crossed", 4)
-    assert OQ.shape == (4, 3)
 
 
 def test_whole_body_com_by_hand_initial_pose():
