@@ -138,7 +138,6 @@ def test_ellipse_lands_at_one_step():
     S, h = 0.4, 0.1
     x, z = gait.swing_path("ellipse", np.array([0.5, 1.0]), S, h, 0.5, 0.25)
     assert x[1] == pytest.approx(S) and x[0] == pytest.approx(S / 2) and z[0] == pytest.approx(h)
-    assert S * (1 - np.cos(np.pi * 1.0)) == pytest.approx(2 * S)
     # a half-ellipse with centre (S/2, 0) and semi-axes S/2, h
     u = np.linspace(0, 1, 101)
     x, z = gait.swing_path("ellipse", u, S, h, 0.5, 0.25)

@@ -13,7 +13,6 @@ def test_stability_points_formula():
 
 
 def test_rounding_half_away_from_zero_on_shortest_decimal():
-    assert round_half_away(0.35) == 0.4  # float 0.35 is 0.34999…; its shortest decimal is 0.35
-    assert round(0.35, 1) == 0.3  # what Python's binary rounding would give
+    assert round_half_away(0.35) == 0.4  # float 0.35 is 0.34999… (round(0.35, 1) gives 0.3); its shortest decimal is 0.35
     assert round_half_away(32.908078232259775) == 32.9
     assert round_half_away(0.25) == 0.3 and round_half_away(-0.25) == -0.3

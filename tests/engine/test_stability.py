@@ -84,8 +84,9 @@ def test_incircle_radius_right_triangle():
     """§8.9: a right triangle's incircle radius is (a + b − c)/2; stage 1 of §7.1 gives 208.01 mm."""
     tri = np.array([[0.0, 0.0], [0.6, 0.0], [0.0, 0.8]])
     assert stability.incircle_radius(tri) == pytest.approx((0.6 + 0.8 - 1.0) / 2)
-    a, b = 0.600, 0.88633
-    assert (a + b - np.hypot(a, b)) / 2 * 1e3 == pytest.approx(208.01, abs=0.01)
+    # §7.1 stage 1: a right triangle with legs 600 mm and 886.33 mm (its incircle is printed as 208.01 mm)
+    stage1 = np.array([[0.0, 0.0], [0.600, 0.0], [0.0, 0.88633]])
+    assert stability.incircle_radius(stage1) * 1e3 == pytest.approx(208.01, abs=0.01)
 
 
 def test_s_bar_formula():
