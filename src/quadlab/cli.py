@@ -490,6 +490,43 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_user_add(args: argparse.Namespace) -> int:
+    """``quadlab user add --role admin|teacher USERNAME``: the password from ``QUADLAB_PASSWORD``, else a prompt."""
+    import getpass
+
+    password = os.environ.get("QUADLAB_PASSWORD")
+    if not password:
+        try:
+            password = getpass.getpass(f"password for {args.username}: ")
+            again = getpass.getpass("again: ")
+        except EOFError:
+            raise _Fail("quadlab: no password (set QUADLAB_PASSWORD or type it at the prompt)") from None
+        if password != again:
+            raise _Fail("quadlab: the two passwords differ")
+    database = args.database if args.database is not None else (os.environ.get("DATABASE_URL") or None)
+    try:
+        from quadlab.service import accounts, db
+        from quadlab.service.app import resolve_database_url
+        from quadlab.service.errors import ApiError
+    except ImportError as exc:
+        raise _Fail(f"quadlab: the web service is not available ({exc})", status=1) from None
+    url = resolve_database_url(database)
+    db.upgrade(url)
+    engine = db.make_engine(url)
+    try:
+        with db.make_sessionmaker(engine)() as session:
+            try:
+                user = accounts.add_user(session, args.username, args.role, args.name or "", password)
+            except ApiError as exc:
+                raise _Fail(f"quadlab: {exc.error['message_en']} | {exc.error['message']}") from None
+            accounts.audit(session, None, "user.add", None, user.username, {"role": user.role})
+            session.commit()
+    finally:
+        engine.dispose()
+    sys.stdout.write(f"created {args.role} {args.username}\n")
+    return 0
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="quadlab",
@@ -497,7 +534,7 @@ def _parser() -> argparse.ArgumentParser:
         epilog="Exit status: 0 result (completed, fell, unreachable); 2 invalid input, unreadable file, "
                "bad JSON or usage; 1 internal error.",
     )
-    sub = p.add_subparsers(dest="command", required=True, metavar="{run,example,serve}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,example,serve,user}")
 
     run = sub.add_parser("run", help="simulate an input document and print a summary",
                          description="Simulate one gait cycle for an input document (SPEC §2).")
@@ -521,7 +558,21 @@ def _parser() -> argparse.ArgumentParser:
     sv.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
                     help="server processes (default: 2, or 1 on a one-core machine); the engine is CPU-bound")
     sv.set_defaults(func=_cmd_serve)
+    _user_parser(sub)
     return p
+
+
+def _user_parser(sub) -> None:
+    us = sub.add_parser("user", help="manage accounts (the first admin, teachers)")
+    user_sub = us.add_subparsers(dest="user_command", required=True, metavar="{add}")
+    add = user_sub.add_parser("add", help="create an admin or teacher account",
+                              description="Create an account; the password comes from QUADLAB_PASSWORD, else a "
+                                          "prompt. The database is migrated first.")
+    add.add_argument("username", metavar="USERNAME", help="3-32 characters: a-z first, then a-z 0-9 _ . -")
+    add.add_argument("--role", choices=("admin", "teacher"), required=True)
+    add.add_argument("--name", default=None, help="display name (default: the username)")
+    add.add_argument("--database", metavar="URL", default=None, help="database URL (default $DATABASE_URL)")
+    add.set_defaults(func=_cmd_user_add)
 
 
 def main(argv: Sequence[str] | None = None) -> int:

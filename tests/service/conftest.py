@@ -14,6 +14,13 @@ POSTGRES_URL = os.environ.get("QUADLAB_TEST_POSTGRES_URL")
 sys.path.insert(0, str(Path(__file__).resolve().parents[1] / "assessment"))  # quiz_reference
 
 
+def pytest_configure(config):
+    """Argon2id with cheap parameters in the tests (production keeps RFC 9106's low-memory profile)."""
+    from quadlab.service import security
+
+    security.use_password_parameters(time_cost=1, memory_kib=1024)
+
+
 def example(name: str) -> dict:
     """A SPEC §7 input document (examples/NAME.input.json)."""
     return json.loads((EXAMPLES / f"{name}.input.json").read_text())

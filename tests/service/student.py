@@ -1,24 +1,25 @@
-"""A scripted student driving the API (test helper)."""
+"""A scripted student driving the API (test helper): a guest (attempt token) or a logged-in student."""
 from __future__ import annotations
 
 import copy
 
-# design step -> the keys of the SPEC §2.1 document it saves
+# design step -> the keys of the SPEC §2.1 document it saves (s_ref is never the student's)
 DESIGN_PARTS = {2: ("slope_deg", "gravity"), 3: ("frame",), 4: ("layout",), 5: ("legs",),
-                6: ("swing_trajectory", "gait", "dt_s", "s_ref")}
+                6: ("swing_trajectory", "gait", "dt_s")}
 
 
 class Student:
+    """``client`` is a TestClient (a guest) or a people.Browser logged in as a student (``class_code``)."""
+
     def __init__(self, client, class_code: str | None = None, name: str = "张三", number: str = "2024001"):
         self.client = client
-        body = {"student_name": name, "student_number": number}
-        if class_code:
-            body["class_code"] = class_code
+        body = {"student_name": name, "student_number": number} if class_code is None else {"class_code": class_code}
         r = client.post("/api/attempts", json=body)
         assert r.status_code == 201, r.text
         self.created = r.json()
         self.id = self.created["attempt_id"]
-        self.headers = {"X-Attempt-Token": self.created["attempt_token"]}
+        token = self.created["attempt_token"]
+        self.headers = {"X-Attempt-Token": token} if token else {}
 
     def url(self, tail: str = "") -> str:
         return f"/api/attempts/{self.id}{tail}"
@@ -51,3 +52,6 @@ class Student:
 
     def run(self, stride: int = 50):
         return self.client.post(self.url("/runs"), json={"timeseries_stride": stride}, headers=self.headers)
+
+    def finish(self):
+        return self.client.post(self.url("/finish"), headers=self.headers)

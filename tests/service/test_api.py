@@ -21,7 +21,7 @@ def test_openapi_served_and_printed(client):
     paths = set(spec["paths"])
     assert {"/api/health", "/api/simulations", "/api/attempts", "/api/attempts/{attempt_id}/steps/{number}",
             "/api/attempts/{attempt_id}/runs", "/api/attempts/{attempt_id}/questions/{question_id}/answer",
-            "/api/classes", "/api/classes/{code}/results", "/api/designs", "/api/designs/{code}"} <= paths
+            "/api/classes", "/api/classes/{code}/gradebook", "/api/session", "/api/enrolments", "/api/designs", "/api/designs/{code}"} <= paths
     out = subprocess.run([sys.executable, "-m", "quadlab.service.openapi"], capture_output=True, check=True,
                          env={"PYTHONPATH": ":".join(sys.path)})
     printed = json.loads(out.stdout)

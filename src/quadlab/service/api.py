@@ -4,13 +4,13 @@ from __future__ import annotations
 from typing import Any
 
 import orjson
-from fastapi import APIRouter, Request, Response
+from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 import quadlab
 from quadlab.service import schemas, services
-from quadlab.service.deps import OwnedAttempt, SessionDep, TeacherToken
-from quadlab.service.errors import ApiError
+from quadlab.service.deps import AttemptAccess, MaybeUser, OwnedAttempt, ReadAttempt, SessionDep, StudentUser
+from quadlab.service.errors import ApiError, not_found
 
 router = APIRouter(prefix="/api")
 
@@ -55,47 +55,45 @@ async def create_simulation(request: Request) -> Response:
     return _json(result, 422 if result.get("status") == "invalid_input" else 200)
 
 
-# --- classes -------------------------------------------------------------------------------------
-
-@router.post("/classes", status_code=201, response_model=schemas.ClassCreated, tags=["teachers"],
-             responses={422: ERRORS})
-def create_class(body: schemas.ClassCreate, session: SessionDep) -> dict[str, Any]:
-    settings = body.settings.model_dump(exclude_none=True)
-    cls, token = services.create_class(session, body.name, body.teacher_name, settings)
-    return {"code": cls.code, "name": cls.name, "teacher_token": token}
-
-
-@router.get("/classes/{code}/results", response_model=schemas.ClassResults, tags=["teachers"],
-            responses={403: ERRORS, 404: ERRORS})
-def class_results(code: str, session: SessionDep, x_teacher_token: TeacherToken = None) -> dict[str, Any]:
-    return services.class_results(session, code, x_teacher_token)
-
-
 # --- attempts ------------------------------------------------------------------------------------
 
 @router.post("/attempts", status_code=201, response_model=schemas.AttemptCreated, tags=["attempts"],
-             responses={404: ERRORS, 422: ERRORS})
-def create_attempt(body: schemas.AttemptCreate, session: SessionDep) -> dict[str, Any]:
-    attempt, token = services.create_attempt(session, body.student_name.strip(), body.student_number.strip(),
-                                             body.class_code)
+             responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
+def create_attempt(body: schemas.AttemptCreate, session: SessionDep, principal: MaybeUser) -> dict[str, Any]:
+    """A student's attempt in their class (session + X-CSRF-Token), or a guest's (answer has its token)."""
+    attempt, token = services.create_attempt(session, principal, body.class_code,
+                                             body.student_name.strip() if body.student_name else None,
+                                             body.student_number.strip() if body.student_number else None)
     return {**services.attempt_state(attempt), "attempt_token": token}
 
 
+@router.get("/attempts", response_model=list[schemas.AttemptSummary], tags=["attempts"],
+            responses={401: ERRORS, 403: ERRORS})
+def list_attempts(session: SessionDep, principal: StudentUser) -> list[dict[str, Any]]:
+    """The logged-in student's attempts, newest first (in progress, finished, abandoned)."""
+    return [services.attempt_summary(a, services.released(a)) for a in services.list_attempts(session, principal.user)]
+
+
+def _reveal(access: AttemptAccess) -> bool:
+    return access.who != "owner" or services.released(access.attempt)
+
+
 @router.get("/attempts/{attempt_id}", response_model=schemas.AttemptState, tags=["attempts"],
-            responses={403: ERRORS, 404: ERRORS})
-def get_attempt(attempt: OwnedAttempt) -> dict[str, Any]:
-    return services.attempt_state(attempt)
+            responses={401: ERRORS, 403: ERRORS, 404: ERRORS})
+def get_attempt(access: ReadAttempt) -> dict[str, Any]:
+    """The attempt state (its student, its guest token; read-only for the class's teacher and admins)."""
+    return services.attempt_state(access.attempt, _reveal(access))
 
 
 @router.get("/attempts/{attempt_id}/events", response_model=list[schemas.StepEventView], tags=["attempts"],
-            responses={403: ERRORS, 404: ERRORS})
-def attempt_events(attempt: OwnedAttempt, session: SessionDep) -> list[dict[str, Any]]:
+            responses={401: ERRORS, 403: ERRORS, 404: ERRORS})
+def attempt_events(access: ReadAttempt, session: SessionDep) -> list[dict[str, Any]]:
     """Every save of every step with its inputs, result, start and end time (the ilab-x record)."""
-    return services.step_events(session, attempt)
+    return services.step_events(session, access.attempt, _reveal(access))
 
 
 @router.post("/attempts/{attempt_id}/steps/{number}/open", response_model=schemas.AttemptState, tags=["attempts"],
-             responses={403: ERRORS, 404: ERRORS, 409: ERRORS})
+             responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS})
 def open_step(number: int, attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]:
     """Record the start time of a step (optional; otherwise the save's own time or ``started_at``)."""
     services.open_step(session, attempt, number)
@@ -103,15 +101,16 @@ def open_step(number: int, attempt: OwnedAttempt, session: SessionDep) -> dict[s
 
 
 @router.put("/attempts/{attempt_id}/steps/{number}", response_model=schemas.AttemptState, tags=["attempts"],
-            responses={403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
+            responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
 def save_step(number: int, body: schemas.StepSave, attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]:
-    """Save a step's inputs (and result); refused if an earlier step is not done (see docs/api.md)."""
+    """Save a step's inputs (the client's result is kept as client_result); see docs/api.md."""
     services.save_step(session, attempt, number, body.inputs, body.result, body.started_at)
     return services.attempt_state(attempt)
 
 
 @router.post("/attempts/{attempt_id}/runs", tags=["attempts"],
-             responses={200: {"model": schemas.RunResponse}, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
+             responses={200: {"model": schemas.RunResponse}, 401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS,
+                        422: ERRORS})
 def run_attempt(attempt: OwnedAttempt, session: SessionDep, body: schemas.RunRequest | None = None) -> Response:
     """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3."""
     run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride)
@@ -119,23 +118,34 @@ def run_attempt(attempt: OwnedAttempt, session: SessionDep, body: schemas.RunReq
     return Response(content=head[:-1] + b',"result":' + quadlab.dumps(result) + b"}", media_type=JSON)
 
 
+@router.get("/attempts/{attempt_id}/runs/{run_id}", tags=["attempts"],
+            responses={200: RESULT_DOC, 401: ERRORS, 403: ERRORS, 404: ERRORS})
+async def get_run(run_id: int, access: ReadAttempt, timeseries_stride: int = Query(1, ge=1, le=100_000)) -> Response:
+    """The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay)."""
+    run = next((r for r in access.attempt.runs if r.id == run_id), None)
+    if run is None:
+        raise not_found("本次实验的运行", "run of this attempt", str(run_id), field="run_id")
+    return _json(await run_in_threadpool(services.run_result, run, timeseries_stride))
+
+
 @router.get("/attempts/{attempt_id}/questions", response_model=list[schemas.QuestionView], tags=["questions"],
-            responses={403: ERRORS, 404: ERRORS})
-def list_questions(attempt: OwnedAttempt) -> list[dict[str, Any]]:
-    """The attempt's 12 questions; key, formula and points appear only once a question is submitted."""
-    return [services.question_view(attempt, q) for q in attempt.questions]
+            responses={401: ERRORS, 403: ERRORS, 404: ERRORS})
+def list_questions(access: ReadAttempt, session: SessionDep) -> list[dict[str, Any]]:
+    """The questions of the steps reached, issued now if not yet (key from the design of now, hidden);
+    key, formula and points appear only once a question is submitted and released."""
+    return services.visible_questions(session, access)
 
 
 @router.post("/attempts/{attempt_id}/questions/{question_id}/answer", response_model=schemas.AnswerResult,
-             tags=["questions"], responses={403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
+             tags=["questions"], responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
 def submit_answer(question_id: str, body: schemas.AnswerSubmit, attempt: OwnedAttempt,
                   session: SessionDep) -> dict[str, Any]:
-    """Grade one answer on the server; the first submission counts, a second is refused with 409."""
+    """Grade one answer on the server against the key stored at issue; the first submission counts."""
     return services.submit_answer(session, attempt, question_id, body.answer)
 
 
 @router.post("/attempts/{attempt_id}/finish", response_model=schemas.AttemptState, tags=["attempts"],
-             responses={403: ERRORS, 404: ERRORS, 409: ERRORS})
+             responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS})
 def finish_attempt(attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]:
     services.finish(session, attempt)
     return services.attempt_state(attempt)

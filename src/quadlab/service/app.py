@@ -11,7 +11,9 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 
 import quadlab
 from quadlab.service import db
+from quadlab.service.accounts import AuthConfig
 from quadlab.service.api import router
+from quadlab.service.api_accounts import router as accounts_router
 from quadlab.service.errors import ApiError
 
 DEFAULT_STATIC_DIR = Path(__file__).resolve().parents[3] / "web" / "dist"
@@ -66,7 +68,8 @@ def _validation_error(_request: Request, exc: RequestValidationError) -> JSONRes
 
 
 def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
-    return JSONResponse(exc.body(), status_code=exc.status)
+    retry = exc.error.get("retry_after")
+    return JSONResponse(exc.body(), status_code=exc.status, headers={"Retry-After": str(retry)} if retry else None)
 
 
 def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
@@ -75,7 +78,8 @@ def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
                         status_code=exc.status_code, headers=getattr(exc, "headers", None))
 
 
-def create_app(database_url: str | None = None, static_dir: Path | None = None, migrate: bool = True) -> FastAPI:
+def create_app(database_url: str | None = None, static_dir: Path | None = None, migrate: bool = True,
+               auth: AuthConfig | None = None) -> FastAPI:
     """The application on ``database_url`` (default ``DATABASE_URL`` or ``sqlite:///data/quadlab.db``).
 
     Parameters
@@ -86,6 +90,8 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
         The built front end (default: ``web/dist`` of the repository).
     migrate : bool
         Run ``alembic upgrade head`` first.
+    auth : AuthConfig, optional
+        Session lifetime and proxy trust (default: from the environment, ``AuthConfig.from_env``).
     """
     url = resolve_database_url(database_url)
     if migrate:
@@ -96,10 +102,12 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
                   openapi_url="/api/openapi.json", docs_url="/api/docs", redoc_url=None)
     app.state.engine = engine
     app.state.sessionmaker = db.make_sessionmaker(engine)
+    app.state.auth = auth or AuthConfig.from_env()
     app.add_exception_handler(ApiError, _api_error)
     app.add_exception_handler(RequestValidationError, _validation_error)
     app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
+    app.include_router(accounts_router)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
 

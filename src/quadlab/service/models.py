@@ -4,7 +4,7 @@ from __future__ import annotations
 from datetime import datetime, timezone
 from typing import Any
 
-from sqlalchemy import JSON, Boolean, DateTime, Float, ForeignKey, Integer, String, UniqueConstraint, BigInteger
+from sqlalchemy import JSON, BigInteger, Boolean, DateTime, Float, ForeignKey, Index, Integer, String, UniqueConstraint
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 
 
@@ -16,19 +16,96 @@ class Base(DeclarativeBase):
     type_annotation_map = {dict[str, Any]: JSON, datetime: DateTime(timezone=True)}
 
 
+class User(Base):
+    """An account: ``admin``, ``teacher`` or ``student`` (a student belongs to one class).
+
+    A student's ``username`` is ``<student_number>@<CLASS_CODE>``. A roster row not yet claimed has
+    no ``password_hash`` and a ``claim_code_hash`` (SHA-256 of the one-time code).
+    """
+
+    __tablename__ = "users"
+    __table_args__ = (UniqueConstraint("class_id", "student_number", name="uq_users_class_student_number"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    username: Mapped[str] = mapped_column(String(120), unique=True, index=True)
+    role: Mapped[str] = mapped_column(String(16))
+    display_name: Mapped[str] = mapped_column(String(200))
+    password_hash: Mapped[str | None] = mapped_column(String(200), nullable=True)
+    disabled: Mapped[bool] = mapped_column(Boolean, default=False)
+    class_id: Mapped[int | None] = mapped_column(
+        ForeignKey("classes.id", use_alter=True, name="fk_users_class_id"), index=True, nullable=True)
+    student_number: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    claim_code_hash: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+    school_class: Mapped["SchoolClass | None"] = relationship(foreign_keys=[class_id])
+
+
+class UserSession(Base):
+    """A server-side login session; only the SHA-256 of the cookie's id is stored."""
+
+    __tablename__ = "user_sessions"
+
+    id_hash: Mapped[str] = mapped_column(String(64), primary_key=True)
+    user_id: Mapped[int] = mapped_column(ForeignKey("users.id", ondelete="CASCADE"), index=True)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    last_seen_at: Mapped[datetime] = mapped_column(default=utcnow)
+    expires_at: Mapped[datetime] = mapped_column()
+    revoked_at: Mapped[datetime | None] = mapped_column(nullable=True)
+
+    user: Mapped[User] = relationship()
+
+
+class LoginFailure(Base):
+    """A failed login (or claim), by the name tried and the client address: the throttle's record."""
+
+    __tablename__ = "login_failures"
+    __table_args__ = (Index("ix_login_failures_username_at", "username", "at"),
+                      Index("ix_login_failures_address_at", "address", "at"))
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    username: Mapped[str] = mapped_column(String(120))
+    address: Mapped[str] = mapped_column(String(64))
+    at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class AuditEvent(Base):
+    """A teacher's or admin's action (settings changed, release, password reset, export, …)."""
+
+    __tablename__ = "audit_events"
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    at: Mapped[datetime] = mapped_column(default=utcnow)
+    actor_id: Mapped[int | None] = mapped_column(ForeignKey("users.id"), nullable=True)
+    actor: Mapped[str] = mapped_column(String(120))
+    role: Mapped[str] = mapped_column(String(16))
+    action: Mapped[str] = mapped_column(String(40))
+    class_id: Mapped[int | None] = mapped_column(ForeignKey("classes.id"), index=True, nullable=True)
+    target: Mapped[str] = mapped_column(String(200), default="")
+    details: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
+
+
 class SchoolClass(Base):
-    """A teacher's class: students join with ``code``; results need the teacher token."""
+    """A teacher's class: students enrol with ``join_code``; its policies decide release and attempts."""
 
     __tablename__ = "classes"
 
     id: Mapped[int] = mapped_column(Integer, primary_key=True)
     code: Mapped[str] = mapped_column(String(16), unique=True, index=True)
     name: Mapped[str] = mapped_column(String(200))
-    teacher_name: Mapped[str] = mapped_column(String(200))
-    teacher_token_hash: Mapped[str] = mapped_column(String(64))
+    owner_id: Mapped[int] = mapped_column(ForeignKey("users.id"), index=True)
+    join_code: Mapped[str] = mapped_column(String(16), unique=True, index=True)
+    enrolment_open: Mapped[bool] = mapped_column(Boolean, default=True)
     settings: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
+    release_policy: Mapped[str] = mapped_column(String(24), default="after_release")
+    released_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    opens_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    closes_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    max_attempts: Mapped[int | None] = mapped_column(Integer, nullable=True)
+    counting: Mapped[str] = mapped_column(String(16), default="best")
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
 
+    owner: Mapped[User] = relationship(foreign_keys=[owner_id])
     attempts: Mapped[list["Attempt"]] = relationship(back_populates="school_class")
 
 
@@ -38,7 +115,8 @@ class Attempt(Base):
     __tablename__ = "attempts"
 
     id: Mapped[str] = mapped_column(String(36), primary_key=True)
-    token_hash: Mapped[str] = mapped_column(String(64))
+    token_hash: Mapped[str | None] = mapped_column(String(64), nullable=True)  # guests only
+    user_id: Mapped[int | None] = mapped_column(ForeignKey("users.id"), index=True, nullable=True)
     student_name: Mapped[str] = mapped_column(String(200))
     student_number: Mapped[str] = mapped_column(String(64), index=True)
     class_id: Mapped[int | None] = mapped_column(ForeignKey("classes.id"), index=True, nullable=True)
@@ -48,7 +126,11 @@ class Attempt(Base):
     return_to: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     graded_run_id: Mapped[int | None] = mapped_column(Integer, nullable=True)
     stability_points: Mapped[float | None] = mapped_column(Float, nullable=True)
+    s_bar: Mapped[float | None] = mapped_column(Float, nullable=True)  # of the graded run
+    quiz_points: Mapped[int] = mapped_column(Integer, default=0)  # kept with each submission (gradebook)
+    last_run_id: Mapped[int | None] = mapped_column(Integer, nullable=True)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    last_activity_at: Mapped[datetime] = mapped_column(default=utcnow)
     finished_at: Mapped[datetime | None] = mapped_column(nullable=True)
 
     school_class: Mapped[SchoolClass | None] = relationship(back_populates="attempts")
@@ -69,7 +151,8 @@ class Step(Base):
     number: Mapped[int] = mapped_column(Integer)
     name: Mapped[str] = mapped_column(String(32))
     inputs: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
-    result: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
+    result: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)  # the server's record
+    client_result: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)  # the client's, apart
     repeat_count: Mapped[int] = mapped_column(Integer, default=0)
     opened_at: Mapped[datetime | None] = mapped_column(nullable=True)
     started_at: Mapped[datetime | None] = mapped_column(nullable=True)
@@ -89,6 +172,7 @@ class StepEvent(Base):
     repeat: Mapped[int] = mapped_column(Integer)
     inputs: Mapped[dict[str, Any]] = mapped_column(JSON, default=dict)
     result: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
+    client_result: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     started_at: Mapped[datetime] = mapped_column()
     ended_at: Mapped[datetime] = mapped_column()
 
@@ -115,7 +199,8 @@ class Run(Base):
 
 
 class AttemptQuestion(Base):
-    """A question asked in an attempt; answer, key and points are set once, at submission."""
+    """A question of an attempt: its hidden key is set when it is issued (from the design of that
+    moment, ``issued_design``); answer and points are set once, at submission."""
 
     __tablename__ = "attempt_questions"
     __table_args__ = (UniqueConstraint("attempt_id", "question_id", name="uq_attempt_questions"),)
@@ -125,6 +210,8 @@ class AttemptQuestion(Base):
     position: Mapped[int] = mapped_column(Integer)
     question_id: Mapped[str] = mapped_column(String(64))
     step_number: Mapped[int] = mapped_column(Integer)
+    issued_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    issued_design: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     answer: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     key: Mapped[dict[str, Any] | None] = mapped_column(JSON, nullable=True)
     points: Mapped[int | None] = mapped_column(Integer, nullable=True)

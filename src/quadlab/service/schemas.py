@@ -32,61 +32,236 @@ class Health(BaseModel):
     status: Literal["ok"] = "ok"
 
 
+# --- accounts and sessions ------------------------------------------------------------------------
+
+class LoginBody(_Body):
+    username: str = Field(max_length=200)
+    password: str = Field(max_length=1000)
+
+
+class UserView(BaseModel):
+    id: int
+    username: str
+    role: Literal["admin", "teacher", "student"]
+    display_name: str
+    student_number: str | None
+    class_code: str | None
+    disabled: bool
+    created_at: str
+
+
+class ClassBrief(BaseModel):
+    code: str
+    name: str
+    release_policy: Literal["after_each_question", "after_finish", "after_release"]
+    opens_at: str | None
+    closes_at: str | None
+    max_attempts: int | None
+    counting: Literal["first_completed", "best", "last"]
+    released: bool
+
+
+class SessionView(BaseModel):
+    user: UserView
+    csrf_token: str = Field(description="send it as X-CSRF-Token with every cookie-authenticated write")
+    expires_at: str
+    class_: ClassBrief | None = Field(alias="class", serialization_alias="class")
+
+    model_config = ConfigDict(populate_by_name=True)
+
+
+class TeacherCreate(_Body):
+    username: str = Field(max_length=64)
+    display_name: str = Field(default="", max_length=200)
+    password: str = Field(max_length=1000)
+
+
+class TeacherUpdate(_Body):
+    disabled: bool | None = None
+    display_name: str | None = Field(default=None, max_length=200)
+
+
+class PasswordBody(_Body):
+    password: str = Field(max_length=1000)
+
+
+class EnrolBody(_Body):
+    join_code: str = Field(max_length=32)
+    student_number: str = Field(max_length=200)
+    name: str = Field(max_length=500)
+    password: str = Field(max_length=1000)
+
+
+class ClaimBody(_Body):
+    join_code: str = Field(max_length=32)
+    student_number: str = Field(max_length=200)
+    claim_code: str = Field(max_length=64)
+    password: str = Field(max_length=1000)
+
+
 # --- classes -------------------------------------------------------------------------------------
 
 class TeacherSettings(_Body):
-    """Teacher settings of SPEC §2.11 applied to every attempt of the class, and the quiz tolerance."""
+    """Teacher settings of SPEC §2.11 applied to every attempt of the class, the quiz tolerance and
+    the graded Δt."""
 
     gait: dict[str, Any] | None = None
-    dt_s: float | None = None
+    dt_s: float | None = Field(default=None, description="locks every run's Δt; must equal graded_dt_s")
     s_ref: float | None = None
     rel_tol: float | None = Field(default=None, gt=0, le=0.1, description="relative tolerance of numeric answers")
+    graded_dt_s: float | None = Field(default=None, description="Δt of the runs that count (default 0.01 s)")
+
+
+ReleasePolicy = Literal["after_each_question", "after_finish", "after_release"]
+Counting = Literal["first_completed", "best", "last"]
 
 
 class ClassCreate(_Body):
     name: str = Field(min_length=1, max_length=200)
-    teacher_name: str = Field(min_length=1, max_length=200)
     settings: TeacherSettings = Field(default_factory=TeacherSettings)
+    release_policy: ReleasePolicy = "after_release"
+    opens_at: datetime | None = None
+    closes_at: datetime | None = None
+    max_attempts: int | None = Field(default=None, ge=1, le=100)
+    counting: Counting = "best"
+    enrolment_open: bool = True
 
 
-class ClassCreated(BaseModel):
+class ClassUpdate(_Body):
+    name: str | None = Field(default=None, min_length=1, max_length=200)
+    settings: TeacherSettings | None = None
+    release_policy: ReleasePolicy | None = None
+    opens_at: datetime | None = None
+    closes_at: datetime | None = None
+    max_attempts: int | None = Field(default=None, ge=1, le=100)
+    counting: Counting | None = None
+    enrolment_open: bool | None = None
+
+
+class EffectiveSettings(BaseModel):
+    s_ref: float
+    rel_tol: float
+    graded_dt_s: float
+    locked: list[str]
+
+
+class ClassView(BaseModel):
     code: str
     name: str
-    teacher_token: str = Field(description="secret; send it as X-Teacher-Token to read the class's results")
+    teacher: str
+    teacher_name: str
+    join_code: str
+    enrolment_open: bool
+    settings: dict[str, Any]
+    effective_settings: EffectiveSettings
+    release_policy: ReleasePolicy
+    released_at: str | None
+    released: bool
+    opens_at: str | None
+    closes_at: str | None
+    max_attempts: int | None
+    counting: Counting
+    students: int
+    created_at: str
+
+
+class StudentRow(BaseModel):
+    student_number: str
+    name: str
+    username: str
+    claimed: bool
+    disabled: bool
+    attempts: int
+    created_at: str
+
+
+class RosterRow(BaseModel):
+    student_number: str
+    name: str
+    status: Literal["created", "exists"]
+    claim_code: str | None = Field(description="one-time; shown only in this answer")
+
+
+class RosterResult(BaseModel):
+    students: list[RosterRow]
+
+
+class ClaimCode(BaseModel):
+    student_number: str
+    claim_code: str
+
+
+class QuestionPoints(BaseModel):
+    position: int
+    question_id: str
+    points: int | None
+
+
+class GradebookRow(BaseModel):
+    student_number: str
+    name: str
+    username: str
+    claimed: bool
+    attempts: int
+    counted_attempt_id: str | None
+    grade: float | None
+    quiz_points: int | None
+    question_points: list[QuestionPoints]
+    s_bar: float | None
+    stability_points: float | None
+    last_run: dict[str, Any] | None = Field(description="status completed | fell (phase, stage, t_s) | unreachable (leg, reason, t_s)")
+    time_used_s: float | None
+
+
+class Gradebook(BaseModel):
+    code: str
+    counting: Counting
+    total: int
+    page: int
+    page_size: int
+    questions: int
+    rows: list[GradebookRow]
+
+
+class AuditEventView(BaseModel):
+    id: int
+    at: str
+    actor: str
+    role: str
+    action: str
+    class_code: str | None
+    target: str
+    details: dict[str, Any]
 
 
 class GradeSummary(BaseModel):
-    quiz_points: int
+    quiz_points: int | None = Field(description="null until released (release policy)")
     quiz_max: int
     stability_points: float | None
     stability_max: int
     graded_run_id: int | None
-    grade: float | None
+    grade: float | None = Field(description="null until released, or without a graded run")
 
 
 class AttemptSummary(GradeSummary):
     attempt_id: str
     student_name: str
     student_number: str
-    status: Literal["in_progress", "finished"]
+    status: Literal["in_progress", "finished", "abandoned"]
     next_step: int
     runs: int
     created_at: str
     finished_at: str | None
-
-
-class ClassResults(BaseModel):
-    code: str
-    name: str
-    teacher_name: str
-    attempts: list[AttemptSummary]
+    released: bool
 
 
 # --- attempts ------------------------------------------------------------------------------------
 
 class AttemptCreate(_Body):
-    student_name: str = Field(min_length=1, max_length=200)
-    student_number: str = Field(min_length=1, max_length=64)
+    """A class attempt needs a student session; without ``class_code`` (and no student session) a guest's."""
+
+    student_name: str | None = Field(default=None, min_length=1, max_length=200, description="guests only")
+    student_number: str | None = Field(default=None, min_length=1, max_length=64, description="guests only")
     class_code: str | None = Field(default=None, max_length=16)
 
 
@@ -98,7 +273,8 @@ class StepState(BaseModel):
     done: bool
     repeat_count: int
     inputs: dict[str, Any] | None
-    result: dict[str, Any] | None
+    result: dict[str, Any] | None = Field(description="the server's record of the step")
+    client_result: dict[str, Any] | None = Field(description="the client's own result object, as sent")
     started_at: str | None
     ended_at: str | None
 
@@ -109,6 +285,7 @@ class StepEventView(BaseModel):
     repeat: int
     inputs: dict[str, Any]
     result: dict[str, Any] | None
+    client_result: dict[str, Any] | None
     started_at: str
     ended_at: str
 
@@ -127,8 +304,12 @@ class RunView(BaseModel):
 
 
 class AttemptState(AttemptSummary):
+    model_config = ConfigDict(populate_by_name=True)
+
     class_code: str | None
+    class_: ClassBrief | None = Field(alias="class", serialization_alias="class")
     teacher_settings: dict[str, Any]
+    effective_settings: EffectiveSettings
     return_to: dict[str, Any] | None = Field(description="where a failed run sent the student, and why")
     design: dict[str, Any] = Field(description="the SPEC §2.1 document assembled from steps 2–6")
     steps: list[StepState]
@@ -138,12 +319,13 @@ class AttemptState(AttemptSummary):
 
 
 class AttemptCreated(AttemptState):
-    attempt_token: str = Field(description="secret; send it as X-Attempt-Token with every request on this attempt")
+    attempt_token: str | None = Field(description="guests only, secret: send it as X-Attempt-Token with every "
+                                                  "request on this attempt; null for a student's attempt")
 
 
 class StepSave(_Body):
     inputs: dict[str, Any] = Field(default_factory=dict)
-    result: dict[str, Any] | None = None
+    result: dict[str, Any] | None = Field(default=None, description="the client's result; kept as client_result")
     started_at: datetime | None = None
 
 
@@ -158,7 +340,9 @@ class RunResponse(BaseModel):
 
 
 class AnswerSubmit(_Body):
-    answer: float | str = Field(description="a number in the question's unit, or an option letter")
+    answer: Any = Field(description="a JSON number in the question's unit (numeric), or an option letter (choice); "
+                                    "checked by the server (422 E_ANSWER)",
+                        json_schema_extra={"anyOf": [{"type": "number"}, {"type": "string"}]})
 
 
 class OptionView(BaseModel):
@@ -183,12 +367,15 @@ class QuestionView(BaseModel):
     answer: float | str | None = None
     points: int | None = None
     correct: bool | None = None
-    reference: dict[str, Any] | None = Field(default=None, description="only after submission")
+    reference: dict[str, Any] | None = Field(default=None, description="only after submission, once released")
     submitted_at: str | None = None
+    issued_at: str | None = None
+    released: bool
 
 
 class AnswerResult(QuestionView):
-    quiz_points: int
+    recorded: bool
+    quiz_points: int | None
 
 
 # --- designs -------------------------------------------------------------------------------------

@@ -3,7 +3,8 @@
 Rule: an attempt keeps ``next_step`` p, the first step not yet done. Step n may be saved only if
 n ≤ p (every earlier step is done); saving step p makes p = p + 1, saving an earlier step is a
 repeat (its count rises, p stays). A fall sets p = 4 (instruments), an unreachable plan p = 3
-(geometry, steps 3–6): the later steps must be done again; answers keep their points.
+(geometry, steps 3–6): the later steps must be done again; answers keep their points. Re-saving a
+design step n with a changed design sets p = min(p, n + 1) in the same way.
 """
 from __future__ import annotations
 
@@ -38,7 +39,7 @@ DESIGN_KEYS: dict[int, tuple[str, ...]] = {
     3: ("frame",),
     4: ("layout",),
     5: ("legs",),
-    6: ("swing_trajectory", "gait", "dt_s", "s_ref"),
+    6: ("swing_trajectory", "gait", "dt_s"),  # never s_ref or rel_tol: they are the class's (issue 6)
 }
 TEACHER_KEYS = ("gait", "dt_s", "s_ref")  # SPEC §2.11: teacher settings
 
