@@ -1,4 +1,4 @@
-"""Attempts: tokens, the step-order rule, runs (fall → step 4, unreachable → 3), questions, grade, teachers."""
+"""Attempts: tokens and sessions, the step-order rule, runs (fall → step 4, unreachable → 3), questions, grade."""
 from __future__ import annotations
 
 import uuid
@@ -6,11 +6,20 @@ import uuid
 import orjson
 import pytest
 
+import people
 from conftest import example
 from quiz_reference import STABILITY_POINTS_ROUNDED, reference_answers
 from student import Student
 
 EX2 = "example2_centre_column"
+
+
+def _learner(app, number: str = "2024001", **class_body) -> Student:
+    """A logged-in student in a practice class (release after each question) of a new teacher."""
+    body = {"release_policy": "after_each_question", **class_body}
+    t = people.teacher(app, f"t{number}")
+    cls = people.new_class(t, **body)
+    return Student(people.enrolled(app, cls, number=number), class_code=cls["code"])
 
 
 def _answer_all(s: Student, step: int, right: bool | None = True) -> int:
@@ -23,7 +32,7 @@ def _answer_all(s: Student, step: int, right: bool | None = True) -> int:
         if right is None:
             r = s.answer(q["id"], 1.0 if q["kind"] == "numeric" else "A")
             assert r.status_code == 200, r.text
-            expected_points += r.json()["points"]
+            expected_points += r.json()["points"] or 0  # None for a guest before finishing
             continue
         if q["kind"] == "numeric":
             value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
@@ -89,9 +98,10 @@ def test_attempt_that_does_not_exist(client):
         assert r.status_code == 404 and r.json()["errors"][0]["code"] == "E_NOT_FOUND"
 
 
-def test_unknown_class_code(client):
+def test_class_code_without_a_student_session(client):
+    """A class attempt needs the session of a student of that class (the old class-code-only path is gone)."""
     r = client.post("/api/attempts", json={"student_name": "a", "student_number": "1", "class_code": "ZZZZZZ"})
-    assert r.status_code == 404 and r.json()["errors"][0]["field"] == "class_code"
+    assert r.status_code == 401 and r.json()["errors"][0]["code"] == "E_AUTH"
 
 
 # --- step order ------------------------------------------------------------------------------------
@@ -106,7 +116,7 @@ def test_step_order_rule(client):
     s.ok(1)
     st = s.ok(1, result={"viewed": True})  # a repeat
     assert st["steps"][0]["repeat_count"] == 2 and st["next_step"] == 2
-    assert st["steps"][0]["result"] == {"viewed": True}
+    assert st["steps"][0]["client_result"] == {"viewed": True} and st["steps"][0]["result"] is None
     assert st["steps"][0]["started_at"] and st["steps"][0]["ended_at"]
     s.ok(2, {"slope_deg": 10, "gravity": {"environment": "moon"}})
     assert s.put(4, {"layout": {}}).status_code == 409, "step 3 first"
@@ -154,11 +164,12 @@ def _scan_for(values, text: str) -> list:
     return found
 
 
-def test_no_answer_key_before_submission(client):
+def test_no_answer_key_before_submission(app, client):
     import quadlab
     from quadlab.assessment import BY_ID, reference_value
 
-    s = Student(client)
+    s = _learner(app)
+    client = s.client
     s.ok(1)
     s.design_steps(example(EX2))
     result = quadlab.simulate(example(EX2))
@@ -192,19 +203,38 @@ def test_question_answered_twice(client):
     assert kept["answer"] == first.json()["answer"] and kept["points"] == first.json()["points"]
 
 
-def test_question_errors(client):
+def _question_ids(app, s: Student) -> list[tuple[str, int]]:
+    """(question id, step) of the attempt, read from the database (a student lists only reached steps)."""
+    from quadlab.service.models import Attempt
+
+    with app.state.sessionmaker() as db:
+        return [(q.question_id, q.step_number) for q in db.get(Attempt, s.id).questions]
+
+
+def test_questions_are_listed_step_by_step(app, client):
     s = Student(client)
     s.ok(1)
-    qs = s.questions()
-    q7 = next(q for q in qs if q["step_number"] == 7)
+    assert s.questions() == [], "no question before step 7 is reached"
+    s.design_steps(example(EX2))
+    listed = s.questions()
+    assert {q["step_number"] for q in listed} == {7} and all(q["issued_at"] for q in listed)
+    assert sorted(q["id"] for q in listed) == sorted(i for i, n in _question_ids(app, s) if n == 7)
+
+
+def test_question_errors(app, client):
+    s = Student(client)
+    s.ok(1)
+    q7 = next({"id": i} for i, n in _question_ids(app, s) if n == 7)
     r = s.answer(q7["id"], 1.0)
     assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER", "step 7 not reached"
     assert s.answer("no_such_question", 1).status_code == 404
     s.design_steps(example(EX2))
+    qs = s.questions()
     num = next((q for q in qs if q["step_number"] == 7 and q["kind"] == "numeric"), None)
     if num is not None:
-        r = s.answer(num["id"], "twelve")
-        assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_ANSWER"
+        for bad in ("twelve", "1.5", True, None, [1]):  # numbers only (issue 6: `true` is 422)
+            r = s.answer(num["id"], bad)
+            assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_ANSWER", bad
     ch = next((q for q in qs if q["step_number"] == 7 and q["kind"] == "choice"), None)
     if ch is not None:
         assert s.answer(ch["id"], "Z").status_code == 422
@@ -212,20 +242,22 @@ def test_question_errors(client):
     assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_QUESTIONS_OPEN"
 
 
-def test_question_step_of_a_later_stage_is_refused(client):
+def test_question_step_of_a_later_stage_is_refused(app, client):
     s = Student(client)
     s.ok(1)
     s.design_steps(example(EX2))
-    q10 = next(q for q in s.questions() if q["step_number"] == 10)
-    r = s.answer(q10["id"], 1.0 if q10["kind"] == "numeric" else "A")
+    q10 = next(i for i, n in _question_ids(app, s) if n == 10)
+    r = s.answer(q10, 1.0)
     assert r.status_code == 409 and r.json()["errors"][0]["next_step"] == 7
 
 
 # --- the whole experiment, fall and unreachable ------------------------------------------------------
 
-def test_complete_experiment_and_grade(client):
-    cls = client.post("/api/classes", json={"name": "理论力学 1 班", "teacher_name": "王老师"}).json()
-    s = Student(client, class_code=cls["code"])
+def test_complete_experiment_and_grade(app):
+    t = people.teacher(app)
+    cls = people.new_class(t, release_policy="after_each_question")
+    s = Student(people.enrolled(app, cls), class_code=cls["code"])
+    client = s.client
     points = _to_walk(s, example(EX2), right=True)
     assert s.put(9).status_code == 409, "the walk needs a completed run"
     r = s.run(stride=100)
@@ -261,22 +293,21 @@ def test_complete_experiment_and_grade(client):
     assert s.ok(13, {"printed": True})["steps"][12]["repeat_count"] == 1, "the report may still be saved"
     # every step is recorded with its repeat count
     assert all(st["repeat_count"] >= 1 for st in s.state()["steps"])
-    # the teacher sees it; another teacher cannot
-    res = client.get(f"/api/classes/{cls['code']}/results", headers={"X-Teacher-Token": cls["teacher_token"]})
+    # the teacher sees it in the gradebook; another teacher cannot
+    res = t.get(f"/api/classes/{cls['code']}/gradebook")
     assert res.status_code == 200
-    row = res.json()["attempts"][0]
-    assert row["student_number"] == "2024001" and row["grade"] == pytest.approx(82.9) and row["status"] == "finished"
-    other = client.post("/api/classes", json={"name": "2 班", "teacher_name": "赵老师"}).json()
-    r = client.get(f"/api/classes/{cls['code']}/results", headers={"X-Teacher-Token": other["teacher_token"]})
-    assert r.status_code == 403
-    assert client.get(f"/api/classes/{cls['code']}/results").status_code == 403
-    assert client.get("/api/classes/NOPE99/results", headers={"X-Teacher-Token": "x"}).status_code == 404
-    assert client.get(f"/api/classes/{other['code']}/results",
-                      headers={"X-Teacher-Token": other["teacher_token"]}).json()["attempts"] == []
+    row = res.json()["rows"][0]
+    assert row["student_number"] == "2024001" and row["grade"] == pytest.approx(82.9) and row["attempts"] == 1
+    assert row["quiz_points"] == 50 and sum(p["points"] for p in row["question_points"]) == 50
+    assert row["last_run"] == {"status": "completed"} and row["s_bar"] == pytest.approx(0.8227019558064943)
+    other = people.teacher(app, "zhao")
+    assert other.get(f"/api/classes/{cls['code']}/gradebook").status_code == 403
+    assert people.Browser(app).get(f"/api/classes/{cls['code']}/gradebook").status_code == 401
+    assert t.get("/api/classes/NOPE99/gradebook").status_code == 404
 
 
-def test_fall_sends_the_student_back_to_the_instruments(client):
-    s = Student(client)
+def test_fall_sends_the_student_back_to_the_instruments(app):
+    s = _learner(app)
     quiz = _to_walk(s, example("example1_layout1_falls"), right=None)
     r = s.run()
     assert r.status_code == 200
@@ -300,8 +331,8 @@ def test_fall_sends_the_student_back_to_the_instruments(client):
     assert s.state()["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
 
 
-def test_unreachable_sends_the_student_back_to_the_geometry(client):
-    s = Student(client)
+def test_unreachable_sends_the_student_back_to_the_geometry(app):
+    s = _learner(app)
     quiz = _to_walk(s, example("edge_unreachable_plan"), right=None)
     body = s.run().json()
     assert body["run"]["status"] == "unreachable"
@@ -312,8 +343,8 @@ def test_unreachable_sends_the_student_back_to_the_geometry(client):
     assert s.put(4, {"layout": example(EX2)["layout"]}).status_code == 409
 
 
-def test_only_dt_001_counts_and_the_first_completed_run(client):
-    s = Student(client)
+def test_only_dt_001_counts_and_the_first_completed_run(app):
+    s = _learner(app)
     doc = example(EX2)
     doc["dt_s"] = 0.02
     _to_walk(s, doc)
@@ -321,11 +352,16 @@ def test_only_dt_001_counts_and_the_first_completed_run(client):
     assert run["status"] == "completed" and run["dt_s"] == 0.02 and run["counts_for_grade"] is False
     assert s.state()["grade"] is None and s.state()["stability_points"] is None
     # back to the gait step with Δt = 0.01 s: this run counts
-    s.ok(6, {"swing_trajectory": "rectangle", "dt_s": 0.01})
+    st = s.ok(6, {"swing_trajectory": "rectangle", "dt_s": 0.01})
+    assert st["next_step"] == 7 and st["return_to"] == {"step": 7, "reason": "design_changed", "changed_step": 6}
+    s.ok(7)
+    s.ok(8)  # the answered questions stay answered: the steps are saved again
     assert s.run().json()["run"]["counts_for_grade"] is True
     assert s.state()["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
     # a later completed run with another shape does not replace the first counted one
     s.ok(6, {"swing_trajectory": "ellipse"})
+    s.ok(7)
+    s.ok(8)
     later = s.run().json()["run"]
     assert later["counts_for_grade"] is True and later["s_bar"] != pytest.approx(0.8227019558064943, rel=1e-9)
     st = s.state()
@@ -333,10 +369,8 @@ def test_only_dt_001_counts_and_the_first_completed_run(client):
     assert st["stability_points"] == pytest.approx(STABILITY_POINTS_ROUNDED)
 
 
-def test_class_settings_are_read_only_for_students(client):
-    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t",
-                                            "settings": {"gait": {"T_su_s": 5, "T_sw_s": 5}}}).json()
-    s = Student(client, class_code=cls["code"])
+def test_class_settings_are_read_only_for_students(app):
+    s = _learner(app, settings={"gait": {"T_su_s": 5, "T_sw_s": 5}})
     s.ok(1)
     s.design_steps(example(EX2), steps=(2, 3, 4, 5))
     st = s.ok(6, {"swing_trajectory": "rectangle", "gait": {"T_su_s": 10, "k_S": 0.6}, "dt_s": 0.02})
@@ -345,18 +379,28 @@ def test_class_settings_are_read_only_for_students(client):
         "the teacher's gait keys replace the student's, key by key"
     assert st["design"]["dt_s"] == 0.02, "a key the teacher did not set stays the student's"
     assert st["teacher_settings"]["gait"]["T_su_s"] == 5
+    assert st["effective_settings"]["locked"] == ["gait.T_su_s", "gait.T_sw_s"]
 
 
-def test_teacher_settings_are_checked_by_the_engine_rules(client):
-    """SPEC §2.11 ranges on the server: μ ∈ [0, 2], s_ref ∈ (0, 2]; H valid for some leg design (170–810 mm)."""
-    for settings, field in [({"gait": {"mu": 3}}, "gait.mu"), ({"s_ref": 0}, "s_ref"),
-                            ({"gait": {"H_mm": 900}}, "gait.H_mm"), ({"dt_s": 0.3}, "dt_s")]:
-        r = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": settings})
+def test_teacher_settings_are_checked_by_the_engine_rules(app):
+    """SPEC §2.11 ranges on the server: μ ∈ [0, 2], s_ref ∈ (0, 2]; H valid for some leg design (170–810 mm);
+    a graded Δt the engine accepts (0.001–0.1 s, dividing T_su and T_sw); a locked Δt equal to it."""
+    t = people.teacher(app)
+    for settings, field, code in [({"gait": {"mu": 3}}, "settings.gait.mu", "E_RANGE"),
+                                  ({"s_ref": 0}, "settings.s_ref", "E_RANGE"),
+                                  ({"gait": {"H_mm": 900}}, "settings.gait.H_mm", "E_RANGE"),
+                                  ({"dt_s": 0.3}, "settings.dt_s", "E_RANGE"),
+                                  ({"graded_dt_s": 0.5}, "settings.graded_dt_s", "E_RANGE"),
+                                  ({"graded_dt_s": 0.03}, "settings.graded_dt_s", "E_TIMING"),  # 10 s / 0.03 s
+                                  ({"dt_s": 0.02}, "settings.dt_s", "E_RANGE")]:  # no run could count
+        r = t.post("/api/classes", json={"name": "c", "settings": settings})
         assert r.status_code == 422, settings
         err = r.json()["errors"][0]
-        assert err["field"] == field and err["code"] == "E_RANGE" and err["message"] and err["message_en"]
-    ok = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"gait": {"H_mm": 800}}})
+        assert (err["field"], err["code"]) == (field, code) and err["message"] and err["message_en"], (settings, err)
+    ok = t.post("/api/classes", json={"name": "c", "settings": {"gait": {"H_mm": 800}}})
     assert ok.status_code == 201  # valid for L1 + L2 = 900 mm (0.9 · 900 = 810)
+    ok = t.post("/api/classes", json={"name": "c", "settings": {"dt_s": 0.02, "graded_dt_s": 0.02}})
+    assert ok.status_code == 201 and ok.json()["effective_settings"]["graded_dt_s"] == 0.02
 
 
 def test_finish_needs_the_result_step(client):
@@ -366,7 +410,7 @@ def test_finish_needs_the_result_step(client):
     assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER"
 
 
-def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
+def test_teacher_tolerance_applies_to_numeric_answers(app, monkeypatch):
     """rel_tol 0.05 of the class: an answer 3 % off a numeric key scores (default 0.5 % would not)."""
     from quadlab.assessment import select_questions
     from quadlab.service import services
@@ -379,9 +423,8 @@ def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
 
     seed = next(x for x in range(1000) if big_step7(x))
     monkeypatch.setattr(services, "new_seed", lambda: seed)
-    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.05}}).json()
-    s = Student(client, class_code=cls["code"])
-    plain = Student(client)  # same seed, default tolerance
+    s = _learner(app, settings={"rel_tol": 0.05})
+    plain = _learner(app, number="2024002")  # same seed, default tolerance
     for st in (s, plain):
         st.ok(1)
         st.design_steps(example(EX2))
@@ -389,7 +432,7 @@ def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
     out = s.answer(qid, refs[qid] * 1.03).json()
     assert out["points"] == 5 and out["reference"]["tolerance"] == pytest.approx(0.05 * abs(out["reference"]["value"]))
     assert plain.answer(qid, refs[qid] * 1.03).json()["points"] == 0
-    bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.5}})
+    bad = people.teacher(app, "zhao").post("/api/classes", json={"name": "c", "settings": {"rel_tol": 0.5}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "settings.rel_tol"
 
 
@@ -399,8 +442,10 @@ def test_run_reports_field_errors_of_a_design_made_invalid_later(client):
     doc = example(EX2)
     doc["gait"] = {"H_mm": 700}
     _to_walk(s, doc, right=None)  # not Example 2's plan any more: guesses
-    s.ok(5, {"legs": {**doc["legs"], "L1_mm": 320, "L2_mm": 360}})  # an earlier step, saved again
-    r = s.run()
+    st = s.ok(5, {"legs": {**doc["legs"], "L1_mm": 320, "L2_mm": 360}})  # an earlier step, saved again
+    assert st["next_step"] == 6, "a changed design sends the student through the following steps again"
+    assert s.run().json()["errors"][0]["code"] == "E_STEP_ORDER"
+    r = s.put(6, {"gait": {"H_mm": 700}})
     assert r.status_code == 422
     errs = r.json()["errors"]
     assert [(e["code"], e["field"]) for e in errs] == [("E_RANGE", "gait.H_mm")]
@@ -408,14 +453,15 @@ def test_run_reports_field_errors_of_a_design_made_invalid_later(client):
     assert s.state()["runs_list"] == [], "an invalid design is not a run"
 
 
-def test_question_step_result_keeps_the_clients_and_adds_the_points(client):
-    s = Student(client)
+def test_question_step_result_is_the_servers_and_the_clients_is_apart(app):
+    s = _learner(app)
     s.ok(1)
     s.design_steps(example(EX2))
     pts = _answer_all(s, 7, right=True)
-    st = s.ok(7, result={"masses_kg": {"total": 72.4532}})
+    st = s.ok(7, result={"masses_kg": {"total": 72.4532}, "points": 60})
     res = st["steps"][6]["result"]
-    assert res["masses_kg"] == {"total": 72.4532} and res["points"] == pts == 15
+    assert st["steps"][6]["client_result"] == {"masses_kg": {"total": 72.4532}, "points": 60}, "kept as sent"
+    assert "masses_kg" not in res and res["points"] == pts == 15, "the client's points are never the server's"
     assert sorted(q["id"] for q in res["questions"]) == sorted(q["id"] for q in s.questions() if q["step_number"] == 7)
 
 
@@ -428,6 +474,7 @@ def test_every_save_is_in_the_record(client):
     assert r.status_code == 200
     ev = r.json()
     assert [(e["number"], e["repeat"]) for e in ev] == [(1, 1), (2, 1), (1, 2)]
-    assert ev[0]["result"] == {"viewed": True} and ev[1]["inputs"]["gravity"] == {"environment": "mars"}
+    assert ev[0]["client_result"] == {"viewed": True} and ev[0]["result"] is None
+    assert ev[1]["inputs"]["gravity"] == {"environment": "mars"}
     assert all(e["started_at"] and e["ended_at"] for e in ev)
     assert client.get(s.url("/events")).status_code == 403

@@ -8,7 +8,7 @@ from sqlalchemy import inspect
 
 from conftest import example
 from quadlab.service import db, services
-from quadlab.service.models import Base
+from quadlab.service.models import Attempt, Base
 from student import Student
 
 
@@ -45,10 +45,10 @@ def test_racing_second_submission_is_refused(app, client):
     answer = 1.0 if q["kind"] == "numeric" else "A"
     sm = app.state.sessionmaker
     with sm() as slow, sm() as fast:
-        stale = services.owned_attempt(slow, s.id, s.headers["X-Attempt-Token"])
+        stale = slow.get(Attempt, s.id)
         assert all(r.submitted_at is None for r in stale.questions)  # loaded before the other commit
         slow.commit()  # end the read transaction; the identity map keeps the stale rows
-        first = services.owned_attempt(fast, s.id, s.headers["X-Attempt-Token"])
+        first = fast.get(Attempt, s.id)
         services.submit_answer(fast, first, q["id"], answer)
         stale_row = next(r for r in stale.questions if r.question_id == q["id"])
         assert stale_row.submitted_at is None, "the slow session still sees the question as open"
