@@ -6,7 +6,7 @@ import csv
 import io
 from typing import Any, Literal
 
-from sqlalchemy import and_, case, func, select
+from sqlalchemy import case, func, select
 from sqlalchemy.orm import Session
 
 from quadlab import assessment
@@ -53,28 +53,30 @@ def _last_run(status: str | None, first_exit: dict | None, unreachable: dict | N
 
 
 def rows(db: Session, cls: SchoolClass) -> list[dict[str, Any]]:
-    """Every student's row without the per-question points (one SQL query)."""
+    """Every student's row without the per-question points: two SQL queries (the students; each one's
+    counted attempt, ranked by a window function, with its last run)."""
     r = _ranked(cls)
-    query = (select(User.student_number, User.display_name, User.username, User.password_hash.is_not(None),
-                    r.c.id, r.c.n, r.c.status, r.c.quiz_points, r.c.stability_points, r.c.s_bar, r.c.created_at,
-                    r.c.finished_at, r.c.last_activity_at, Run.status, Run.first_exit, Run.unreachable)
-             .select_from(User)
-             .outerjoin(r, and_(r.c.user_id == User.id, r.c.rn == 1))
-             .outerjoin(Run, Run.id == r.c.last_run_id)
-             .where(User.class_id == cls.id, User.role == "student"))
+    counted = select(r).where(r.c.rn == 1).subquery()
+    attempts = {row.user_id: row for row in db.execute(
+        select(counted, Run.status.label("run_status"), Run.first_exit, Run.unreachable)
+        .outerjoin(Run, Run.id == counted.c.last_run_id))}
     out = []
-    for (number, name, username, claimed, attempt_id, n, status, quiz, stab, s_bar, created, finished, active,
-         run_status, first_exit, unreachable) in db.execute(query):
-        finished_ok = status == "finished"
-        grade = round(quiz + stab, 1) if finished_ok and stab is not None else None
-        end = finished or active
-        time_used = (aware(end) - aware(created)).total_seconds() if attempt_id and end else None
-        out.append({"student_number": number, "name": name, "username": username, "claimed": bool(claimed),
-                    "attempts": n or 0, "counted_attempt_id": attempt_id, "attempt_status": status,
-                    "grade": grade, "quiz_points": quiz if attempt_id else None, "question_points": [],
-                    "s_bar": s_bar, "stability_points": stab,
-                    "last_run": _last_run(run_status, first_exit, unreachable, None) if attempt_id else None,
-                    "time_used_s": time_used})
+    for uid, number, name, username, claimed in db.execute(
+            select(User.id, User.student_number, User.display_name, User.username, User.password_hash.is_not(None))
+            .where(User.class_id == cls.id, User.role == "student")):
+        a = attempts.get(uid)
+        row = {"student_number": number, "name": name, "username": username, "claimed": bool(claimed),
+               "attempts": 0, "counted_attempt_id": None, "grade": None, "quiz_points": None, "question_points": [],
+               "s_bar": None, "stability_points": None, "last_run": None, "time_used_s": None}
+        if a is not None:
+            end = a.finished_at or a.last_activity_at
+            row.update({"attempts": a.n, "counted_attempt_id": a.id, "quiz_points": a.quiz_points,
+                        "grade": round(a.quiz_points + a.stability_points, 1)
+                        if a.status == "finished" and a.stability_points is not None else None,
+                        "s_bar": a.s_bar, "stability_points": a.stability_points,
+                        "last_run": _last_run(a.run_status, a.first_exit, a.unreachable, None),
+                        "time_used_s": (aware(end) - aware(a.created_at)).total_seconds() if end else None})
+        out.append(row)
     return out
 
 
@@ -118,8 +120,6 @@ def page(db: Session, cls: SchoolClass, sort: str, order: str, q: str | None, st
     chosen = _select(rows(db, cls), sort, order, q, status)
     part = chosen[(number - 1) * size: number * size]
     _question_points(db, part)
-    for r in part:
-        r.pop("attempt_status", None)
     return {"code": cls.code, "counting": cls.counting, "total": len(chosen), "page": number, "page_size": size,
             "questions": QUESTIONS, "rows": part}
 
