@@ -166,7 +166,7 @@ def attempt_access(request: Request, attempt_id: str, db: Session, token: str | 
     raise role_forbidden()
 
 
-AttemptTokenHeader = Annotated[str | None, Header(alias="X-Attempt-Token", description="a guest attempt's token")]
+AttemptTokenHeader = Annotated[str | None, Header(description="a guest attempt's token (X-Attempt-Token)")]
 
 
 def readable_attempt(request: Request, attempt_id: str, session: SessionDep,
