@@ -9,6 +9,7 @@ from sqlalchemy.orm import Session, sessionmaker
 
 MIGRATIONS_DIR = Path(__file__).resolve().parent / "migrations"
 DEFAULT_DATABASE_URL = "sqlite:///data/quadlab.db"
+SQLITE_BEGIN = "quadlab_sqlite_begin"  # execution option: "IMMEDIATE" takes SQLite's write lock at BEGIN
 
 
 def _make_sqlite_dir(database_url: str) -> None:
@@ -30,6 +31,13 @@ def make_engine(database_url: str) -> Engine:
             cur.execute("PRAGMA foreign_keys=ON")
             cur.execute("PRAGMA synchronous=FULL")
             cur.close()
+
+        @event.listens_for(engine, "begin")
+        def _sqlite_begin(conn):
+            # pysqlite begins a deferred transaction lazily, at the first write; a transaction that
+            # must hold the write lock from its first read (``lock_attempt``) asks for IMMEDIATE.
+            if conn.get_execution_options().get(SQLITE_BEGIN) == "IMMEDIATE":
+                conn.exec_driver_sql("BEGIN IMMEDIATE")
 
         return engine
     return create_engine(database_url, pool_pre_ping=True)

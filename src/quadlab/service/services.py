@@ -22,6 +22,7 @@ from quadlab import assessment
 from quadlab.assessment import BY_ID, KeyUnavailable
 from quadlab.assessment.grading import DEFAULT_REL_TOL
 from quadlab.engine.inputs import validate
+from quadlab.service import db
 from quadlab.service import steps as S
 from quadlab.service.errors import ApiError, field_errors, forbidden, not_found
 from quadlab.service.models import Attempt, AttemptQuestion, Design, Run, SchoolClass, Step, StepEvent, utcnow
@@ -154,6 +155,20 @@ def owned_attempt(session: Session, attempt_id: str, token: str | None) -> Attem
     return attempt
 
 
+def lock_attempt(session: Session, attempt: Attempt) -> Attempt:
+    """Serialise the writes to one attempt; the transaction then sees the attempt's latest state.
+
+    PostgreSQL: ``SELECT … FOR UPDATE`` of the attempt's row. SQLite: ``BEGIN IMMEDIATE`` (the
+    database's write lock, see ``db.make_engine``). The read-only transaction of the ownership check
+    is ended first and everything loaded is reloaded inside the lock (repeat numbers, graded run).
+    """
+    session.commit()
+    session.connection(execution_options={db.SQLITE_BEGIN: "IMMEDIATE"})
+    session.expire_all()
+    session.refresh(attempt, with_for_update=True)
+    return attempt
+
+
 def _settings(attempt: Attempt) -> dict[str, Any]:
     return dict(attempt.school_class.settings or {}) if attempt.school_class else {}
 
@@ -197,6 +212,7 @@ def _step_row(session: Session, attempt: Attempt, number: int) -> Step:
 def open_step(session: Session, attempt: Attempt, number: int) -> Step:
     """Record that the student opened step ``number`` (its start time)."""
     _step_number(number)
+    lock_attempt(session, attempt)
     _require_open(attempt, allow_report=number == S.REPORT_STEP)
     _require_reached(attempt, number)
     row = _step_row(session, attempt, number)
@@ -227,8 +243,9 @@ def _check_design_step(attempt: Attempt, number: int, inputs: dict[str, Any]) ->
 
 def save_step(session: Session, attempt: Attempt, number: int, inputs: dict[str, Any],
               result: dict[str, Any] | None, started_at: datetime | None) -> Step:
-    """Save one step (one transaction): the order rule, the design check, the step's own rule."""
+    """Save one step (one transaction, under the attempt's lock): the order rule, the design check, the step's rule."""
     _step_number(number)
+    lock_attempt(session, attempt)
     _require_open(attempt, allow_report=number == S.REPORT_STEP)
     _require_reached(attempt, number)
     if number in S.DESIGN_KEYS:
@@ -277,6 +294,8 @@ def run_attempt(session: Session, attempt: Attempt, stride: int) -> tuple[Run, d
     result = quadlab.simulate({**design, "timeseries_stride": stride})
     if result["status"] == "invalid_input":
         raise invalid_design(result["errors"])
+    lock_attempt(session, attempt)  # simulated outside the lock; the first run recorded is the first completed
+    _require_open(attempt)
     summary = result["summary"]
     score = summary["score"]
     dt = float(result["input"]["dt_s"])
@@ -422,6 +441,7 @@ def grade_summary(attempt: Attempt) -> dict[str, Any]:
 
 
 def finish(session: Session, attempt: Attempt) -> Attempt:
+    lock_attempt(session, attempt)
     _require_open(attempt)
     _require_reached(attempt, S.REPORT_STEP)
     attempt.status = "finished"
