@@ -10,7 +10,7 @@ from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 import quadlab
-from quadlab.service import db
+from quadlab.service import db, ilab
 from quadlab.service.api import router
 from quadlab.service.errors import ApiError
 
@@ -100,6 +100,7 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
     app.add_exception_handler(RequestValidationError, _validation_error)
     app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
+    ilab.install(app, ilab.IlabConfig.from_env())  # GET /ilab and the outbox worker (off unless configured)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
 

@@ -4,7 +4,7 @@ from __future__ import annotations
 from datetime import datetime, timezone
 from typing import Any
 
-from sqlalchemy import JSON, Boolean, DateTime, Float, ForeignKey, Integer, String, UniqueConstraint, BigInteger
+from sqlalchemy import JSON, BigInteger, Boolean, DateTime, Float, ForeignKey, Index, Integer, String, UniqueConstraint
 from sqlalchemy.orm import DeclarativeBase, Mapped, mapped_column, relationship
 
 
@@ -142,3 +142,50 @@ class Design(Base):
     code: Mapped[str] = mapped_column(String(16), primary_key=True)
     document: Mapped[dict[str, Any]] = mapped_column(JSON)
     created_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class IlabAccount(Base):
+    """An ilab-x user (``un``) and the platform's access token of their last login.
+
+    The token is stored because the outbox worker (any process, any instance) uploads with it;
+    ``login_token`` is the token the login gave (the one refreshed, at most twice). The project's
+    SECRET is never stored (environment only).
+    """
+
+    __tablename__ = "ilab_accounts"
+
+    un: Mapped[str] = mapped_column(String(120), primary_key=True)
+    display_name: Mapped[str] = mapped_column(String(200))
+    login_token: Mapped[str] = mapped_column(String(1024))
+    access_token: Mapped[str] = mapped_column(String(1024))
+    expires_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    refreshes: Mapped[int] = mapped_column(Integer, default=0)
+    logged_in_at: Mapped[datetime] = mapped_column(default=utcnow)
+
+
+class IlabOutbox(Base):
+    """A finished attempt's result waiting to be uploaded to ilab-x (written in the finish's transaction).
+
+    ``state``: ``pending`` (data not yet accepted) → ``data_sent`` (``code: 0`` for the data, the
+    report still to send) → ``done``. ``record`` holds the times in ms since the epoch and durations
+    in seconds; the unit the platform wants is applied at upload. A worker holds a row while
+    ``lease_until`` is in the future.
+    """
+
+    __tablename__ = "ilab_outbox"
+    __table_args__ = (Index("ix_ilab_outbox_state_next_try_at", "state", "next_try_at"),)
+
+    id: Mapped[int] = mapped_column(Integer, primary_key=True)
+    attempt_id: Mapped[str] = mapped_column(ForeignKey("attempts.id", ondelete="CASCADE"), unique=True)
+    origin_id: Mapped[str] = mapped_column(String(36), unique=True)
+    un: Mapped[str] = mapped_column(String(120), index=True)
+    record: Mapped[dict[str, Any]] = mapped_column(JSON)
+    state: Mapped[str] = mapped_column(String(16), default="pending")
+    tries: Mapped[int] = mapped_column(Integer, default=0)
+    next_try_at: Mapped[datetime] = mapped_column(default=utcnow)
+    last_error: Mapped[str | None] = mapped_column(String(500), nullable=True)
+    lease_owner: Mapped[str | None] = mapped_column(String(64), nullable=True)
+    lease_until: Mapped[datetime | None] = mapped_column(nullable=True)
+    created_at: Mapped[datetime] = mapped_column(default=utcnow)
+    data_sent_at: Mapped[datetime | None] = mapped_column(nullable=True)
+    report_sent_at: Mapped[datetime | None] = mapped_column(nullable=True)

@@ -446,6 +446,9 @@ def finish(session: Session, attempt: Attempt) -> Attempt:
     _require_reached(attempt, S.REPORT_STEP)
     attempt.status = "finished"
     attempt.finished_at = utcnow()
+    from quadlab.service.ilab import enqueue_if_ilab  # an ilab-x user's result: the outbox, in this transaction
+
+    enqueue_if_ilab(session, attempt)
     session.commit()
     return attempt
 
