@@ -6,10 +6,9 @@ from concurrent.futures import ThreadPoolExecutor
 import httpx
 import pytest
 
-from conftest import example
 from served import serve
 from student import Student
-from test_attempts import EX2, _to_walk
+from walk import to_walk
 
 SAVES = 40
 RUNS = 8
@@ -50,7 +49,7 @@ def test_parallel_saves_of_one_step_get_distinct_repeat_numbers(base_url):
 def test_parallel_runs_grade_the_first_completed(base_url):
     with httpx.Client(base_url=base_url, timeout=120) as c:
         s = Student(c)
-        _to_walk(s, example(EX2))
+        to_walk(s)
         answers = _parallel(base_url, RUNS, lambda cl: cl.post(s.url("/runs"), json={"timeseries_stride": 500},
                                                               headers=s.headers))
         assert [r.status_code for r in answers] == [200] * RUNS

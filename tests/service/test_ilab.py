@@ -2,22 +2,27 @@
 from __future__ import annotations
 
 import threading
+import time
 from datetime import datetime, timedelta, timezone
+
+from urllib.parse import quote
 
 import pytest
 from sqlalchemy import select
 
-from conftest import example
 from ilab_standin import APPID, SECRET, Platform
-from quiz_reference import STABILITY_POINTS_ROUNDED, reference_answers
+from people import Browser, add_account
+from quiz_reference import STABILITY_POINTS_ROUNDED
 from student import Student
-from test_attempts import EX2, _correct_letter, _to_walk, _wrong_letter
+from walk import finish_whole
 
-from quadlab.service import ilab
-from quadlab.service.models import Attempt, IlabAccount, IlabOutbox
+from quadlab.service import ilab, services
+from quadlab.service.models import Attempt, IlabAccount, IlabOutbox, User
 
 TITLES = ["实验介绍", "环境", "机架", "仪器", "腿", "步态", "质量与质心", "运动学", "行走", "稳定性", "动力学", "成绩",
           "实验报告"]
+POINTS = {7: 15, 8: 15, 9: STABILITY_POINTS_ROUNDED, 10: 15, 11: 5}  # finish_whole's answers, SPEC §7.2's P_stab
+MAXIMA = {7: 15, 8: 15, 9: 40, 10: 15, 11: 15}
 
 
 def _ms(iso: str) -> int:
@@ -29,25 +34,8 @@ def _config(url: str, **kw) -> ilab.IlabConfig:
 
 
 def finished_attempt(client) -> Student:
-    """Example 2 done whole: every answer right except two of step 11's three (5 of 15 there)."""
     s = Student(client)
-    _to_walk(s, example(EX2), right=True)
-    assert s.run(stride=200).json()["run"]["counts_for_grade"] is True
-    s.ok(9)
-    refs = reference_answers()
-    for step in (10, 11):
-        for i, q in enumerate(q for q in s.questions() if q["step_number"] == step):
-            right = not (step == 11 and i > 0)
-            if q["kind"] == "numeric":
-                value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
-            else:
-                value = _correct_letter(s, q) if right else _wrong_letter(s, q)
-            assert s.answer(q["id"], value).json()["points"] == (5 if right else 0)
-        s.ok(step)
-    s.ok(12)
-    s.ok(12)  # a repeat: repeatCount 2
-    s.ok(13, {"printed": True})
-    assert client.post(s.url("/finish"), headers=s.headers).json()["status"] == "finished"
+    finish_whole(s)
     return s
 
 
@@ -167,11 +155,9 @@ def test_upload_body_steps_backoff_no_second_upload_and_report_after_data(client
     # the whole record, from the attempt's state and the scores of the answers given (independent of the adapter)
     assert {k: body[k] for k in ("username", "title", "status", "appid", "originId")} == {
         "username": "stu01", "title": ilab.DEFAULT_TITLE, "status": 1, "appid": APPID, "originId": origin}
-    assert body["score"] == pytest.approx(15 + 15 + STABILITY_POINTS_ROUNDED + 15 + 5)
+    assert body["score"] == pytest.approx(sum(POINTS.values()))
     assert body["startTime"] == _ms(state["created_at"]) and body["endTime"] == _ms(state["finished_at"])
     assert body["timeUsed"] == round((_ms(state["finished_at"]) - _ms(state["created_at"])) / 1000)
-    points = {7: 15, 8: 15, 9: STABILITY_POINTS_ROUNDED, 10: 15, 11: 5}
-    maxima = {7: 15, 8: 15, 9: 40, 10: 15, 11: 15}
     assert [st["seq"] for st in body["steps"]] == list(range(1, 14))
     for got, want in zip(body["steps"], state["steps"]):
         n = want["number"]
@@ -180,7 +166,7 @@ def test_upload_body_steps_backoff_no_second_upload_and_report_after_data(client
         assert got["timeUsed"] == round((_ms(want["ended_at"]) - _ms(want["started_at"])) / 1000)
         assert got["expectTime"] == ilab.EXPECT_S[n]
         assert got["repeatCount"] == want["repeat_count"] == sum(e["number"] == n for e in events)
-        assert got["maxScore"] == maxima.get(n, 0) and got["score"] == pytest.approx(points.get(n, 0))
+        assert got["maxScore"] == MAXIMA.get(n, 0) and got["score"] == pytest.approx(POINTS.get(n, 0))
         assert set(got) == {"seq", "title", "startTime", "endTime", "timeUsed", "expectTime", "maxScore", "score",
                             "repeatCount", "evaluation", "scoringModel", "remarks"}
     assert body["steps"][11]["repeatCount"] == 2 and body["steps"][10]["evaluation"] == "答对 1/3 题"
@@ -300,3 +286,119 @@ def test_a_guest_finish_adds_nothing_to_the_outbox(client, app):
     finished_attempt(client)
     with app.state.sessionmaker() as session:
         assert session.scalars(select(IlabOutbox)).all() == []
+
+
+# --- login and the whole path, with the app's own worker -----------------------------------------
+
+@pytest.fixture
+def platform():
+    with Platform() as p:
+        yield p
+
+
+@pytest.fixture
+def ilab_app(database_url, static_dir, monkeypatch, platform):
+    from quadlab.service.app import create_app
+
+    monkeypatch.setenv("QUADLAB_ILAB_BASE_URL", platform.url)
+    monkeypatch.setenv("QUADLAB_ILAB_APPID", APPID)
+    monkeypatch.setenv("QUADLAB_ILAB_SECRET", SECRET)
+    application = create_app(database_url, static_dir=static_dir)
+    yield application
+    application.state.engine.dispose()
+
+
+def _wait_for(predicate, seconds: float = 30.0) -> None:
+    deadline = time.monotonic() + seconds
+    while not predicate():
+        assert time.monotonic() < deadline, "timed out"
+        time.sleep(0.1)
+
+
+def test_login_by_ticket_then_the_finish_is_uploaded_by_the_apps_worker(ilab_app, platform, caplog):
+    from fastapi.testclient import TestClient
+
+    with TestClient(ilab_app):  # the lifespan: the outbox worker runs
+        platform.tickets["T+1/x="] = ("stu01", "王小明")
+        student = Browser(ilab_app)
+        r = student.get("/ilab?ticket=" + quote(quote("T+1/x=", safe=""), safe=""), follow_redirects=False)
+        assert r.status_code == 303 and r.headers["location"] == "/", r.text
+        assert "quadlab_session=" in r.headers["set-cookie"] and "HttpOnly" in r.headers["set-cookie"]
+        exchange = platform.calls_to("token")[-1]
+        assert exchange["query"]["ticket"] == "T+1/x=" and exchange["answer"]["code"] == 0, "URL-decoded once more"
+        view = student.logged_in(student.get("/api/session")).session
+        assert view["user"]["username"] == "ilab:stu01" and view["user"]["display_name"] == "王小明"
+        assert view["user"]["role"] == "student" and view["class"] is None
+        # the same platform user logs in again (a new ticket): the same account, a fresh platform token
+        platform.tickets["T2"] = ("stu01", "王小明")
+        again = Browser(ilab_app)
+        assert again.get("/ilab?ticket=T2", follow_redirects=False).status_code == 303
+        assert again.logged_in(again.get("/api/session")).session["user"]["id"] == view["user"]["id"]
+        with ilab_app.state.sessionmaker() as session:
+            assert len(session.scalars(select(User).where(User.username == "ilab:stu01")).all()) == 1
+            account = session.get(IlabAccount, "stu01")
+            assert account.access_token == platform.calls_to("token")[-1]["answer"]["access_token"]
+            assert account.refreshes == 0 and account.expires_at is not None
+
+        s = Student(again)
+        assert s.headers == {}, "a logged-in student's attempt has no token"
+        finish_whole(s)
+        _wait_for(lambda: len(platform.calls_to("attachment/upload")) == 1)
+        data = platform.calls_to("data_upload")
+        assert len(data) == 1 and data[0]["body"]["username"] == "stu01"
+        assert data[0]["body"]["score"] == pytest.approx(sum(POINTS.values()))
+        assert data[0]["query"]["access_token"] == account.access_token
+
+        add_account(ilab_app, "root", "admin")
+        admin = Browser(ilab_app).login("root")
+        out = admin.get(s.url("/ilab"))
+        assert out.status_code == 200, out.text
+        _wait_for(lambda: admin.get(s.url("/ilab")).json()["state"] == "done", 10)
+        out = admin.get(s.url("/ilab")).json()
+        assert out["origin_id"] == data[0]["body"]["originId"] and out["un"] == "stu01"
+        assert out["data_sent_at"] and out["report_sent_at"] and out["last_error"] is None
+        assert again.get(s.url("/ilab")).status_code == 403, "the student does not read the outbox"
+        guest = Student(admin.client.__class__(ilab_app))
+        assert admin.get(guest.url("/ilab")).json()["state"] == "none"
+    assert SECRET not in caplog.text
+
+
+def test_login_refusals(ilab_app, platform):
+    b = Browser(ilab_app)
+    r = b.get("/ilab", follow_redirects=False)
+    assert r.status_code == 422 and r.json()["errors"][0]["code"] == "E_TICKET"
+    r = b.get("/ilab?ticket=unknown", follow_redirects=False)
+    assert r.status_code == 502 and r.json()["errors"][0]["code"] == "E_ILAB"
+    assert "code 3" in r.json()["errors"][0]["message_en"] and "quadlab_session" not in r.headers.get("set-cookie", "")
+    platform.tickets["T3"] = ("stu03", "")
+    platform.fail["token"] = [500]
+    r = b.get("/ilab?ticket=T3", follow_redirects=False)
+    assert r.status_code == 502 and "HTTP 500" in r.json()["errors"][0]["message_en"]
+    r = b.get("/ilab?ticket=T3", follow_redirects=False)
+    assert r.status_code == 303
+    assert b.logged_in(b.get("/api/session")).session["user"]["display_name"] == "stu03", "no dis: the un"
+    assert all(SECRET not in str(c) for c in platform.calls)
+
+
+def test_the_outbox_row_is_part_of_the_finish(ilab_app, platform, monkeypatch):
+    """If writing the outbox fails, the finish fails with it: the attempt stays in progress."""
+    platform.tickets["T4"] = ("stu04", "李四")
+    b = Browser(ilab_app)
+    assert b.get("/ilab?ticket=T4", follow_redirects=False).status_code == 303
+    b.logged_in(b.get("/api/session"))
+    s = Student(b)
+    finish_whole(s, finish=False)
+
+    def broken(_attempt):
+        raise RuntimeError("outbox write failed")
+
+    monkeypatch.setattr(ilab, "build_record", broken)
+    with pytest.raises(RuntimeError, match="outbox write failed"):
+        s.finish()  # the TestClient re-raises the server's exception
+    with ilab_app.state.sessionmaker() as session:
+        assert session.get(Attempt, s.id).status == "in_progress"
+        assert session.scalars(select(IlabOutbox)).all() == []
+    monkeypatch.undo()
+    assert s.finish().json()["status"] == "finished"
+    with ilab_app.state.sessionmaker() as session:
+        assert [r.un for r in session.scalars(select(IlabOutbox))] == ["stu04"]

@@ -25,17 +25,18 @@ import uuid
 from contextlib import asynccontextmanager
 from dataclasses import dataclass, field
 from datetime import datetime, timedelta, timezone
-from typing import Any, Callable, Mapping
+from typing import Any, Callable, Literal, Mapping
 from urllib.parse import unquote
 
 import httpx
 from fastapi import APIRouter, FastAPI, Request
 from fastapi.responses import RedirectResponse
+from pydantic import BaseModel, Field
 from sqlalchemy import or_, select, update
 from sqlalchemy.orm import Session, sessionmaker
 
 from quadlab.service import steps as S
-from quadlab.service.deps import SessionDep
+from quadlab.service.deps import ReadAttempt, SessionDep, role_forbidden
 from quadlab.service.errors import ApiError
 from quadlab.service.schemas import ApiErrors
 from quadlab.service.models import Attempt, IlabAccount, IlabOutbox, utcnow
@@ -44,6 +45,7 @@ log = logging.getLogger("quadlab.ilab")
 
 DEFAULT_TITLE = "低重力四足机器人虚拟仿真实验"
 DEFAULT_REPORT_PATH = "/open/api/v2/attachment/upload"
+NO_PASSWORD = "!ilab-x"  # an ilab-x user's password hash: no Argon2 hash, so no password ever matches
 REFRESH_BUDGET = 2  # a login's token may be refreshed twice; a refreshed token not at all
 QUESTION_POINTS_PER_STEP = 15  # 3 questions × 5 points in steps 7, 8, 10, 11
 STABILITY_MAX = 40
@@ -437,6 +439,21 @@ class OutboxWorker:
 router = APIRouter(tags=["ilab-x"])
 
 
+class IlabOutboxView(BaseModel):
+    """An attempt's upload to ilab-x: ``none`` (not an ilab-x user's finished attempt), ``pending``,
+    ``data_sent`` (the data accepted, the report not yet) or ``done``."""
+
+    state: Literal["none", "pending", "data_sent", "done"]
+    origin_id: str | None = None
+    un: str | None = None
+    tries: int = Field(0, description="failures in a row of the current stage")
+    next_try_at: str | None = None
+    last_error: str | None = None
+    data_sent_at: str | None = None
+    report_sent_at: str | None = None
+    created_at: str | None = None
+
+
 def _off() -> ApiError:
     return ApiError(404, "E_ILAB_OFF", "本服务未启用 ilab-x（实验空间）接入（QUADLAB_ILAB_BASE_URL、QUADLAB_ILAB_APPID、"
                     "QUADLAB_ILAB_SECRET 未设置）。",
@@ -493,5 +510,29 @@ def ilab_login(request: Request, session: SessionDep, ticket: str | None = None)
 
 
 def _log_in(request: Request, response: RedirectResponse, session: Session, un: str, dis: str) -> None:
-    """Create or find the user ``ilab:<un>`` and start their session (the accounts' cookie)."""
-    raise ApiError(503, "E_ILAB", "账户功能尚未合并。", "accounts are not merged yet.")
+    """Create or find the user ``ilab:<un>`` (a student outside any class) and start their session."""
+    from quadlab.service import accounts
+    from quadlab.service.models import User
+
+    username = f"ilab:{un}"
+    user = session.scalar(select(User).where(User.username == username))
+    if user is None:
+        user = User(username=username, role="student", display_name=dis, password_hash=NO_PASSWORD, disabled=False,
+                    class_id=None, student_number=un[:64])
+        session.add(user)
+        session.flush()
+    if user.disabled:
+        raise ApiError(403, "E_LOGIN", "该账号已被停用。", "this account is disabled.", field="ticket")
+    user.display_name = dis
+    session_id = accounts.start_session(session, user, request.app.state.auth)  # commits the login too
+    accounts.set_cookie(response, session_id, request, request.app.state.auth)
+
+
+@router.get("/api/attempts/{attempt_id}/ilab", response_model=IlabOutboxView, tags=["ilab-x"],
+            responses={401: {"model": ApiErrors}, 403: {"model": ApiErrors}, 404: {"model": ApiErrors}})
+def attempt_outbox(access: ReadAttempt, session: SessionDep) -> dict[str, Any]:
+    """The ilab-x upload of an attempt (state ``none`` when it has none), for the class's teacher or an admin."""
+    if access.who not in ("teacher", "admin"):
+        raise role_forbidden()
+    row = session.scalar(select(IlabOutbox).where(IlabOutbox.attempt_id == access.attempt.id))
+    return outbox_view(row)
