@@ -1,6 +1,7 @@
 """The ilab-x adapter against a stand-in platform: signature, outbox, upload body, back-off, refresh, leases."""
 from __future__ import annotations
 
+import dataclasses
 import threading
 import time
 from datetime import datetime, timedelta, timezone
@@ -11,7 +12,7 @@ import pytest
 from sqlalchemy import select
 
 from ilab_standin import APPID, SECRET, Platform
-from people import Browser, add_account
+from people import Browser, add_account, new_class, teacher
 from quiz_reference import STABILITY_POINTS_ROUNDED
 from student import Student
 from walk import finish_whole
@@ -402,3 +403,26 @@ def test_the_outbox_row_is_part_of_the_finish(ilab_app, platform, monkeypatch):
     assert s.finish().json()["status"] == "finished"
     with ilab_app.state.sessionmaker() as session:
         assert [r.un for r in session.scalars(select(IlabOutbox))] == ["stu04"]
+
+
+def test_ilab_users_join_the_configured_class_and_its_teacher_sees_the_upload(ilab_app, platform):
+    b = Browser(ilab_app)
+    ilab_app.state.ilab = dataclasses.replace(ilab_app.state.ilab, class_code="NOPE99")
+    platform.tickets["T0"] = ("stu00", "无班")
+    r = b.get("/ilab?ticket=T0", follow_redirects=False)
+    assert r.status_code == 503 and r.json()["errors"][0]["code"] == "E_ILAB_CLASS" and "NOPE99" in r.text
+
+    wang = teacher(ilab_app)
+    cls = new_class(wang)
+    ilab_app.state.ilab = dataclasses.replace(ilab_app.state.ilab, class_code=cls["code"])
+    platform.tickets["T5"] = ("stu05", "赵五")
+    assert b.get("/ilab?ticket=T5", follow_redirects=False).status_code == 303
+    view = b.logged_in(b.get("/api/session")).session
+    assert view["class"]["code"] == cls["code"] and view["user"]["username"] == "ilab:stu05"
+    s = Student(b, class_code=cls["code"])
+    finish_whole(s)
+    out = wang.get(s.url("/ilab"))
+    assert out.status_code == 200 and out.json()["state"] == "pending" and out.json()["un"] == "stu05", out.text
+    assert teacher(ilab_app, "liwei").get(s.url("/ilab")).status_code == 403, "another teacher"
+    assert b.get(s.url("/ilab")).status_code == 403, "the student"
+    assert Browser(ilab_app).get(s.url("/ilab")).status_code == 401, "nobody"

@@ -39,7 +39,7 @@ from quadlab.service import steps as S
 from quadlab.service.deps import ReadAttempt, SessionDep, role_forbidden
 from quadlab.service.errors import ApiError
 from quadlab.service.schemas import ApiErrors
-from quadlab.service.models import Attempt, IlabAccount, IlabOutbox, utcnow
+from quadlab.service.models import Attempt, IlabAccount, IlabOutbox, SchoolClass, User, utcnow
 
 log = logging.getLogger("quadlab.ilab")
 
@@ -64,6 +64,7 @@ class IlabConfig:
     title: str = DEFAULT_TITLE
     time_unit: str = "s"  # "s" or "min": the unit of timeUsed / expectTime
     report_path: str = DEFAULT_REPORT_PATH
+    class_code: str | None = None  # new ilab-x users become students of this class (its teacher sees them)
     backoff_base_s: float = 30.0
     backoff_max_s: float = 3600.0
     lease_s: float = 300.0
@@ -82,7 +83,8 @@ class IlabConfig:
             raise ValueError(f"QUADLAB_ILAB_TIME_UNIT={unit!r}: allowed 's' or 'min'")
         return cls(base_url=base.rstrip("/"), appid=appid, secret=secret,
                    title=env.get("QUADLAB_ILAB_TITLE", "").strip() or DEFAULT_TITLE, time_unit=unit,
-                   report_path=env.get("QUADLAB_ILAB_REPORT_PATH", "").strip() or DEFAULT_REPORT_PATH)
+                   report_path=env.get("QUADLAB_ILAB_REPORT_PATH", "").strip() or DEFAULT_REPORT_PATH,
+                   class_code=env.get("QUADLAB_ILAB_CLASS", "").strip().upper() or None)
 
     def signature(self, value: str) -> str:
         """Upper-case hex MD5 of ``value + appid + secret`` (value = the ticket, or the token refreshed)."""
@@ -236,12 +238,7 @@ def build_record(attempt: Attempt) -> dict[str, Any]:
 
 def ilab_un_of(session: Session, attempt: Attempt) -> str | None:
     """The ilab-x ``un`` of the attempt's owner (a user named ``ilab:<un>``), else ``None``."""
-    user_id = getattr(attempt, "user_id", None)
-    if user_id is None:
-        return None
-    from quadlab.service.models import User  # the accounts' model
-
-    user = session.get(User, user_id)
+    user = session.get(User, attempt.user_id) if attempt.user_id is not None else None
     if user is None or not user.username.startswith("ilab:"):
         return None
     return user.username[len("ilab:"):]
@@ -510,15 +507,23 @@ def ilab_login(request: Request, session: SessionDep, ticket: str | None = None)
 
 
 def _log_in(request: Request, response: RedirectResponse, session: Session, un: str, dis: str) -> None:
-    """Create or find the user ``ilab:<un>`` (a student outside any class) and start their session."""
+    """Create or find the user ``ilab:<un>`` and start their session (the accounts' cookie).
+
+    A new user is a student of the class ``QUADLAB_ILAB_CLASS`` (its policies apply and its teacher
+    sees the attempts), or of no class when that is unset. The account has no password.
+    """
     from quadlab.service import accounts
-    from quadlab.service.models import User
 
     username = f"ilab:{un}"
     user = session.scalar(select(User).where(User.username == username))
     if user is None:
+        code = request.app.state.ilab.class_code
+        cls = session.scalar(select(SchoolClass).where(SchoolClass.code == code)) if code else None
+        if code and cls is None:
+            raise ApiError(503, "E_ILAB_CLASS", f"QUADLAB_ILAB_CLASS 指定的班级 {code} 不存在，请联系管理员。",
+                           f"the class {code} named by QUADLAB_ILAB_CLASS does not exist; tell the administrator.")
         user = User(username=username, role="student", display_name=dis, password_hash=NO_PASSWORD, disabled=False,
-                    class_id=None, student_number=un[:64])
+                    class_id=cls.id if cls else None, student_number=username[:64])
         session.add(user)
         session.flush()
     if user.disabled:
