@@ -4,7 +4,7 @@ Configured by ``QUADLAB_ILAB_BASE_URL``, ``QUADLAB_ILAB_APPID`` and ``QUADLAB_IL
 one is unset). The SECRET lives only in :class:`IlabConfig` (not in its ``repr``), is never stored
 and never logged; URLs carrying a signature or an access token are never logged either.
 
-Interface (``../shared/ilab-x.md``; choices in docs/decisions.md, section *ilab-x adapter*):
+Interface (``../shared/ilab-x.md``; choices in docs/decisions.md, section *Concurrency and the ilab-x adapter*):
 
 * login: ``GET {base}/open/api/v2/token?ticket=&appid=&signature=`` with
   ``signature = MD5(ticket + appid + secret)`` as upper-case hex;
@@ -38,8 +38,8 @@ from sqlalchemy.orm import Session, sessionmaker
 from quadlab.service import steps as S
 from quadlab.service.deps import ReadAttempt, SessionDep, role_forbidden
 from quadlab.service.errors import ApiError
-from quadlab.service.schemas import ApiErrors
 from quadlab.service.models import Attempt, IlabAccount, IlabOutbox, SchoolClass, User, utcnow
+from quadlab.service.schemas import ApiErrors
 
 log = logging.getLogger("quadlab.ilab")
 
