@@ -24,6 +24,7 @@ from quadlab.service import accounts
 from quadlab.service import steps as S
 from quadlab.service.accounts import Principal, aware
 from quadlab.service.classes import effective_settings
+from quadlab.service.db import SQLITE_BEGIN
 from quadlab.service.errors import ApiError, field_errors, not_found
 from quadlab.service.models import Attempt, AttemptQuestion, Design, Run, Step, StepEvent, utcnow
 from quadlab.service.security import digest, new_code, new_seed, new_token
@@ -80,20 +81,21 @@ def create_attempt(db: Session, principal: Principal | None, class_code: str | N
     """
     if principal is not None and principal.role == "student":
         user = principal.user
-        cls = user.school_class
-        if class_code and class_code.strip().upper() != cls.code:
+        cls = user.school_class  # None for an ilab-x user (service/ilab.py): no class, no class policies
+        if class_code and (cls is None or class_code.strip().upper() != cls.code):
             raise ApiError(403, "E_FORBIDDEN", f"你不是班级 {class_code} 的学生。", f"you are not a student of class {class_code}.",
                            field="class_code")
-        _require_window(cls)
-        used = db.scalar(select(func.count()).select_from(Attempt).where(Attempt.user_id == user.id)) or 0
-        if cls.max_attempts is not None and used >= cls.max_attempts:
-            raise ApiError(409, "E_ATTEMPTS_EXHAUSTED", f"本班每人最多 {cls.max_attempts} 次实验，你已用完。",
-                           f"this class allows {cls.max_attempts} attempts per student; you have used them all.",
-                           field="class_code", max_attempts=cls.max_attempts)
+        if cls is not None:
+            _require_window(cls)
+            used = db.scalar(select(func.count()).select_from(Attempt).where(Attempt.user_id == user.id)) or 0
+            if cls.max_attempts is not None and used >= cls.max_attempts:
+                raise ApiError(409, "E_ATTEMPTS_EXHAUSTED", f"本班每人最多 {cls.max_attempts} 次实验，你已用完。",
+                               f"this class allows {cls.max_attempts} attempts per student; you have used them all.",
+                               field="class_code", max_attempts=cls.max_attempts)
         db.execute(update(Attempt).where(Attempt.user_id == user.id, Attempt.status == "in_progress")
                    .values(status="abandoned"))
         attempt = Attempt(id=str(uuid.uuid4()), token_hash=None, user_id=user.id, student_name=user.display_name,
-                          student_number=user.student_number, class_id=cls.id, seed=new_seed())
+                          student_number=user.student_number or "", class_id=cls.id if cls else None, seed=new_seed())
         token = None
     elif class_code:
         if principal is None:
@@ -128,6 +130,20 @@ def _require_window(cls) -> None:
     if cls.closes_at is not None and now >= aware(cls.closes_at):
         raise ApiError(403, "E_CLASS_CLOSED", f"本班实验已于 {accounts.iso(cls.closes_at)} 截止。",
                        f"the class closed at {accounts.iso(cls.closes_at)}.", field="class_code")
+
+
+def lock_attempt(session: Session, attempt: Attempt) -> Attempt:
+    """Serialise the writes to one attempt; the transaction then sees the attempt's latest state.
+
+    PostgreSQL: ``SELECT … FOR UPDATE`` of the attempt's row. SQLite: ``BEGIN IMMEDIATE`` (the
+    database's write lock, see ``db.make_engine``). The read-only transaction of the ownership check
+    is ended first and everything loaded is reloaded inside the lock (repeat numbers, graded run).
+    """
+    session.commit()
+    session.connection(execution_options={SQLITE_BEGIN: "IMMEDIATE"})
+    session.expire_all()
+    session.refresh(attempt, with_for_update=True)
+    return attempt
 
 
 def _settings(attempt: Attempt) -> dict[str, Any]:
@@ -192,6 +208,7 @@ def _step_row(session: Session, attempt: Attempt, number: int) -> Step:
 def open_step(session: Session, attempt: Attempt, number: int) -> Step:
     """Record that the student opened step ``number`` (its start time)."""
     _step_number(number)
+    lock_attempt(session, attempt)
     _require_open(attempt, allow_report=number == S.REPORT_STEP)
     _require_reached(attempt, number)
     row = _step_row(session, attempt, number)
@@ -227,13 +244,14 @@ def _check_design_step(attempt: Attempt, number: int, inputs: dict[str, Any]) ->
 
 def save_step(session: Session, attempt: Attempt, number: int, inputs: dict[str, Any],
               client_result: dict[str, Any] | None, started_at: datetime | None) -> Step:
-    """Save one step (one transaction): the order rule, the design check, the step's own rule.
+    """Save one step (one transaction, under the attempt's lock): the order rule, the design check, the step's rule.
 
     The step's ``result`` is the server's own record; the client's ``result`` is kept apart as
     ``client_result``. A design step saved with a changed design sends the student forward again
     from the next step and withdraws the issue of every unanswered question (module ``steps``).
     """
     _step_number(number)
+    lock_attempt(session, attempt)
     _require_open(attempt, allow_report=number == S.REPORT_STEP)
     _require_reached(attempt, number)
     result: dict[str, Any] | None = None
@@ -295,6 +313,8 @@ def run_attempt(session: Session, attempt: Attempt, stride: int) -> tuple[Run, d
     result = quadlab.simulate({**design, "timeseries_stride": stride})
     if result["status"] == "invalid_input":
         raise invalid_design(result["errors"])
+    lock_attempt(session, attempt)  # simulated outside the lock; the first run recorded is the first completed
+    _require_open(attempt)
     summary = result["summary"]
     score = summary["score"]
     dt = float(result["input"]["dt_s"])
@@ -508,10 +528,14 @@ def grade_summary(attempt: Attempt, reveal: bool = True) -> dict[str, Any]:
 
 
 def finish(session: Session, attempt: Attempt) -> Attempt:
+    lock_attempt(session, attempt)
     _require_open(attempt)
     _require_reached(attempt, S.REPORT_STEP)
     attempt.status = "finished"
     attempt.finished_at = utcnow()
+    from quadlab.service.ilab import enqueue_if_ilab  # an ilab-x user's result: the outbox, in this transaction
+
+    enqueue_if_ilab(session, attempt)
     session.commit()
     return attempt
 

@@ -143,6 +143,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/attempts/{attempt_id}/ilab": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Attempt Outbox
+         * @description The ilab-x upload of an attempt (state ``none`` when it has none), for the class's teacher or an admin.
+         */
+        get: operations["attempt_outbox_api_attempts__attempt_id__ilab_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/attempts/{attempt_id}/questions": {
         parameters: {
             query?: never;
@@ -573,6 +593,26 @@ export interface paths {
          * @description SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
          */
         post: operations["create_simulation_api_simulations_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/ilab": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Ilab Login
+         * @description ilab-x's 我要做实验: exchange ``ticket`` for the user's token, log the user in, redirect to ``/``.
+         */
+        get: operations["ilab_login_ilab_get"];
+        put?: never;
+        post?: never;
         delete?: never;
         options?: never;
         head?: never;
@@ -1132,6 +1172,38 @@ export interface components {
              * @constant
              */
             status: "ok";
+        };
+        /**
+         * IlabOutboxView
+         * @description An attempt's upload to ilab-x: ``none`` (not an ilab-x user's finished attempt), ``pending``,
+         *     ``data_sent`` (the data accepted, the report not yet) or ``done``.
+         */
+        IlabOutboxView: {
+            /** Created At */
+            created_at?: string | null;
+            /** Data Sent At */
+            data_sent_at?: string | null;
+            /** Last Error */
+            last_error?: string | null;
+            /** Next Try At */
+            next_try_at?: string | null;
+            /** Origin Id */
+            origin_id?: string | null;
+            /** Report Sent At */
+            report_sent_at?: string | null;
+            /**
+             * State
+             * @enum {string}
+             */
+            state: "none" | "pending" | "data_sent" | "done";
+            /**
+             * Tries
+             * @description failures in a row of the current stage
+             * @default 0
+             */
+            tries: number;
+            /** Un */
+            un?: string | null;
         };
         /** InvalidInput */
         InvalidInput: {
@@ -2004,6 +2076,67 @@ export interface operations {
             };
             /** @description Conflict */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    attempt_outbox_api_attempts__attempt_id__ilab_get: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
+            };
+            path: {
+                attempt_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["IlabOutboxView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3438,6 +3571,53 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["InvalidInput"];
+                };
+            };
+        };
+    };
+    ilab_login_ilab_get: {
+        parameters: {
+            query?: {
+                ticket?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description logged in; redirect to / */
+            303: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Bad Gateway */
+            502: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };
