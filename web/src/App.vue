@@ -1,13 +1,16 @@
 <script setup lang="ts">
+// The student's experiment (the home page and /attempt/<id>/step/<n>): a new attempt on the
+// introduction, or the attempt of the URL rebuilt from the server.
 import { computed, watch, type Component } from "vue";
 import { useI18n } from "vue-i18n";
 import BusyOverlay from "./components/common/BusyOverlay.vue";
-import LanguageSwitch from "./components/common/LanguageSwitch.vue";
 import ProgressBar from "./components/common/ProgressBar.vue";
 import RunOutcome from "./components/common/RunOutcome.vue";
 import { INPUT_STEPS, STEP_IDS, stepNumber, type StepId } from "./model/steps";
 import { stripSpecRefs } from "./model/studentText";
-import { back, markOpened, saveAndNext, state, stepErrors } from "./stores/experiment";
+import { back, followRoute, markOpened, newExperiment, resumeAttempt, saveAndNext, state, stepErrors } from "./stores/experiment";
+import { formatRoute, navigate, route } from "./router";
+import { session } from "./stores/session";
 import StepDynamics from "./views/StepDynamics.vue";
 import StepEnvironment from "./views/StepEnvironment.vue";
 import StepFrame from "./views/StepFrame.vue";
@@ -53,21 +56,37 @@ const nextBlocked = computed(
 );
 
 watch(current, (s) => void markOpened(s));
+
+// the attempt of the URL: rebuilt from the server on arrival (reload, reopened tab, another
+// computer); Back/Forward within it move between its steps
+const needLogin = computed(() => route.value.name === "attempt" && !state.attempt && state.error !== null && !session.user);
+watch(
+  () => [route.value, session.checked] as const,
+  async ([r, checked]) => {
+    if (r.name === "home") {
+      if (state.attempt) newExperiment();
+      return;
+    }
+    if (r.name !== "attempt" || !checked) return;
+    if (state.attempt?.id === r.id) followRoute(r.step);
+    else if (!state.resuming) await resumeAttempt(r.id, r.step);
+  },
+  { immediate: true },
+);
+function toLogin() {
+  navigate({ name: "login", next: formatRoute(route.value) });
+}
 </script>
 
 <template>
-  <header class="top no-print">
-    <div>
-      <h1>{{ $t("app.title") }}</h1>
-      <small class="muted">{{ $t("app.subtitle") }}</small>
-    </div>
-    <LanguageSwitch />
-  </header>
   <ProgressBar class="no-print" />
   <main>
     <h2 data-testid="step-title">{{ stepNumber(current) }}. {{ $t(`steps.${current}`) }}</h2>
     <p v-if="state.error" class="error banner" role="alert" data-testid="api-error">
       {{ stripSpecRefs(locale === "en" ? state.error.message_en : state.error.message) }}
+    </p>
+    <p v-if="needLogin" class="banner" data-testid="need-login">
+      {{ $t("acc.needLogin") }} <button type="button" class="primary" data-testid="btn-to-login" @click="toLogin">{{ $t("acc.login") }}</button>
     </p>
     <RunOutcome v-if="state.lastStop && INPUT_STEPS.includes(current)" :result="state.lastStop" reminder />
     <component :is="VIEWS[current]" :data-testid="`view-${current}`" />

@@ -11,12 +11,14 @@ export type AnswerResult = Schemas["AnswerResult"];
 export type AttemptState = Schemas["AttemptState"];
 export type RunResponse = Omit<Schemas["RunResponse"], "result"> & { result: ResultDoc };
 
+/** An attempt: a guest's carries its token, an enrolled student's is authorised by the session. */
 export interface AttemptInfo {
   id: string;
-  token: string;
+  token: string | null;
 }
 
-const hdr = (a: AttemptInfo) => ({ "x-attempt-token": a.token });
+// a guest's token, else nothing (the session cookie authorises the student's own attempt)
+const hdr = (a: AttemptInfo) => (a.token ? { "x-attempt-token": a.token } : {}) as { "x-attempt-token": string };
 
 /** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
@@ -30,7 +32,7 @@ export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc 
 
 export async function createAttempt(body: Schemas["AttemptCreate"]): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
   const s = await unwrap(http.POST("/api/attempts", { body }));
-  return { id: s.attempt_id, token: s.attempt_token, state: s };
+  return { id: s.attempt_id, token: s.attempt_token ?? null, state: s };
 }
 
 export const getAttempt = (a: AttemptInfo) =>

@@ -38,7 +38,6 @@ export default {
     lowg: "Why low gravity? With a small g the gravity term that holds the ZMP is small and inertia weighs more; a gait that is stable on Earth can fall on the Moon.",
     name: "Name",
     studentNumber: "Student number",
-    classCode: "Class code (optional)",
     start: "Start the experiment",
     loadCode: "Load a share code",
     load: "Load",

@@ -1,6 +1,6 @@
 import { createI18n } from "vue-i18n";
 import walkMessages from "../components/walk/messages";
-import teacherMessages from "../teacher/messages";
+import accountMessages from "./accounts";
 import en from "./en";
 import zh from "./zh-CN";
 
@@ -21,8 +21,8 @@ export function mergeMessages(a: Tree, b: Tree): Tree {
 
 // the app's messages plus the walk panel's (web/src/components/walk/messages.ts, under `walk.*`)
 export const messages = {
-  "zh-CN": mergeMessages(mergeMessages(zh as Tree, walkMessages["zh-CN"] as unknown as Tree), teacherMessages["zh-CN"] as unknown as Tree),
-  en: mergeMessages(mergeMessages(en as Tree, walkMessages.en as unknown as Tree), teacherMessages.en as unknown as Tree),
+  "zh-CN": mergeMessages(mergeMessages(zh as Tree, walkMessages["zh-CN"] as unknown as Tree), accountMessages["zh-CN"] as unknown as Tree),
+  en: mergeMessages(mergeMessages(en as Tree, walkMessages.en as unknown as Tree), accountMessages.en as unknown as Tree),
 };
 
 export function makeI18n(locale: Locale = "zh-CN") {

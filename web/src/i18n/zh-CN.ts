@@ -38,7 +38,6 @@ export default {
     lowg: "为什么关注低重力？重力越小，维持 ZMP 的重力项越小，惯性项的相对影响越大；同样的步态在月球上可能失稳，而在地球上却稳定。",
     name: "姓名",
     studentNumber: "学号",
-    classCode: "班级码（可选）",
     start: "开始实验",
     loadCode: "载入分享码",
     load: "载入",

@@ -51,8 +51,8 @@ describe("experiment store", () => {
     expect(stepErrors("legs")).toEqual([]);
   });
 
-  it("saves only the keys a step owns", () => {
-    expect(Object.keys(stepInputs("gait")).sort()).toEqual(["dt_s", "gait", "s_ref", "swing_trajectory"]);
+  it("saves only the keys a step owns (never s_ref: the class's or SPEC's)", () => {
+    expect(Object.keys(stepInputs("gait")).sort()).toEqual(["dt_s", "gait", "swing_trajectory"]);
     expect(stepInputs("environment")).toEqual({ slope_deg: 10, gravity: { environment: "moon" } });
   });
 

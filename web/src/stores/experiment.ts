@@ -17,6 +17,8 @@ import {
   type StepState,
 } from "../model/steps";
 import { errorsByField, STEP_FIELDS, validateDocument, type FieldError } from "../model/validate";
+import { doneSteps, loadAttemptToken, loadDraft, resumeDocument, resumeStep, saveAttemptToken, saveDraft } from "../model/resume";
+import { navigate, route } from "../router";
 
 /** Server-side timeseries decimation the screens need: 80 s at 0.01 s -> 801 samples at stride 10. */
 export const PLOT_STRIDE = 10;
@@ -24,7 +26,9 @@ export const PLOT_STRIDE = 10;
 export interface ExperimentState {
   doc: InputDocument;
   steps: StepState;
-  student: { name: string; number: string; classCode: string };
+  student: { name: string; number: string };
+  /** The class of the logged-in student (their attempts are graded there), null for a guest. */
+  enrolledClass: string | null;
   attempt: API.AttemptInfo | null;
   result: ResultDoc | null;
   serverErrors: FieldError[];
@@ -37,12 +41,15 @@ export interface ExperimentState {
   shareCode: string | null;
   /** The run that sent the student back (fall or unreachable), shown on the design steps. */
   lastStop: ResultDoc | null;
+  /** The attempt is being rebuilt from the server (after a reload). */
+  resuming: boolean;
 }
 
 export const state = reactive<ExperimentState>({
   doc: defaultDocument(),
   steps: initialStepState(),
-  student: { name: "", number: "", classCode: "" },
+  student: { name: "", number: "" },
+  enrolledClass: null,
   attempt: null,
   result: null,
   serverErrors: [],
@@ -54,6 +61,7 @@ export const state = reactive<ExperimentState>({
   error: null,
   shareCode: null,
   lastStop: null,
+  resuming: false,
 });
 
 /** Live errors of the design, and the server's by field (both shown next to the field). */
@@ -73,6 +81,7 @@ watch(
     const now = JSON.stringify(doc);
     if (now === lastDoc) return;
     lastDoc = now;
+    if (state.attempt) saveDraft(localStorage, state.attempt.id, doc);
     state.serverErrors = [];
     if (state.result) {
       state.result = null;
@@ -116,7 +125,8 @@ export function stepInputs(step: StepId): Record<string, unknown> {
     case "legs":
       return { legs: d.legs };
     case "gait":
-      return { swing_trajectory: d.swing_trajectory, gait: d.gait, dt_s: d.dt_s, s_ref: d.s_ref };
+      // s_ref and rel_tol are the class's (or SPEC's), never the student's (422 E_FIELD)
+      return { swing_trajectory: d.swing_trajectory, gait: d.gait, dt_s: d.dt_s };
     default:
       return {};
   }
@@ -124,14 +134,18 @@ export function stepInputs(step: StepId): Record<string, unknown> {
 
 async function ensureAttempt(): Promise<void> {
   if (state.attempt || !state.student.name.trim() || !state.student.number.trim()) return;
-  const a = await API.createAttempt({
-    student_name: state.student.name.trim(),
-    student_number: state.student.number.trim(),
-    class_code: state.student.classCode.trim() || null,
-  });
+  // an enrolled student's attempt belongs to their class (the server takes name and number from
+  // the account); a guest's carries what was typed and no class
+  const a = await API.createAttempt(
+    state.enrolledClass
+      ? { class_code: state.enrolledClass }
+      : { student_name: state.student.name.trim(), student_number: state.student.number.trim(), class_code: null },
+  );
   state.attempt = { id: a.id, token: a.token };
+  if (a.token) saveAttemptToken(localStorage, a.id, a.token);
   state.attemptState = a.state;
   applyTeacherSettings(a.state.teacher_settings as Record<string, unknown>);
+  saveDraft(localStorage, a.id, state.doc);
 }
 
 /** A class's teacher settings replace the gait, Δt and s_ref of the design (read-only for students). */
@@ -290,6 +304,84 @@ export async function loadShared(code: string): Promise<boolean> {
   if (!out) return false;
   state.doc = { ...defaultDocument(), ...out.design, timeseries_stride: 1 };
   return true;
+}
+
+// --- the attempt in the URL ------------------------------------------------------------------------
+
+/** Start afresh (a new attempt on the introduction), keeping the logged-in student's identity. */
+export function newExperiment(): void {
+  const keep = { student: { ...state.student }, enrolledClass: state.enrolledClass };
+  resetForTests();
+  lastDoc = JSON.stringify(state.doc);
+  Object.assign(state, keep);
+  if (!state.enrolledClass) state.student = { name: "", number: "" };
+}
+
+/**
+ * Rebuild the experiment of attempt `id` from the server (GET /api/attempts/{id}): the saved
+ * design (and this browser's draft of the steps not saved yet), the steps done, the questions and
+ * their answers, the preview of the saved design; then open `step` if it may be opened.
+ */
+export async function resumeAttempt(id: string, step: number | null): Promise<boolean> {
+  state.resuming = true;
+  try {
+    const ok = await withBusy("load", async () => {
+      const info: API.AttemptInfo = { id, token: loadAttemptToken(localStorage, id) };
+      const s = await API.getAttempt(info);
+      resetForTests();
+      state.attempt = info;
+      state.attemptState = s;
+      state.finished = s.status === "finished" ? s : null;
+      state.student = { name: s.student_name, number: s.student_number };
+      state.enrolledClass = s.class_code ?? null;
+      const done = doneSteps(s.steps);
+      const doc = resumeDocument(s.design as Record<string, unknown>, done, loadDraft(localStorage, id));
+      lastDoc = JSON.stringify(doc);
+      state.doc = doc;
+      applyTeacherSettings(s.teacher_settings as Record<string, unknown>);
+      lastDoc = JSON.stringify(state.doc);
+      state.steps = { current: "intro", done, runStatus: null };
+      if (done.includes("gait")) {
+        const out = await API.simulate(requestDocument(state.doc, PLOT_STRIDE));
+        if ("result" in out) {
+          if (s.return_to) state.lastStop = out.result;
+          else {
+            state.result = out.result;
+            state.steps = { ...state.steps, runStatus: out.result.status };
+          }
+        }
+      }
+      if (s.next_step >= stepNumber("masses")) state.questions = await API.listQuestions(info);
+      state.steps = { ...state.steps, current: resumeStep(step, state.steps, s.next_step) };
+      return true;
+    });
+    if (ok === true) navigate({ name: "attempt", id, step: stepNumber(state.steps.current) }, true);
+    return ok === true;
+  } finally {
+    state.resuming = false;
+  }
+}
+
+// The URL follows the attempt and its step (a new history entry per step, so Back goes back a
+// step); Back/Forward and a typed URL move the experiment.
+watch(
+  () => [state.attempt?.id, state.steps.current] as const,
+  ([id, current], old) => {
+    if (!id || state.resuming) return;
+    const r = route.value;
+    const want = { name: "attempt" as const, id, step: stepNumber(current) };
+    if (r.name === "attempt" && r.id === want.id && r.step === want.step) return;
+    navigate(want, !old?.[0] || r.name !== "attempt" || r.id !== id);
+  },
+);
+
+/** The route asked for another step of the current attempt (Back/Forward): open it if allowed. */
+export function followRoute(stepNo: number): void {
+  const want = STEP_IDS[stepNo - 1];
+  if (!want || want === state.steps.current) return;
+  const moved = goTo(state.steps, want);
+  state.steps = moved;
+  if (moved.current !== want) navigate({ name: "attempt", id: state.attempt!.id, step: stepNumber(moved.current) }, true);
 }
 
 export function resetForTests(): void {

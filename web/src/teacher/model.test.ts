@@ -1,23 +1,33 @@
 import { describe, expect, it } from "vitest";
-import messages from "./messages";
-import { emptyForm, loadToken, resultRows, saveToken, SETTING_FIELDS, settingsBody, validateForm, type AttemptSummary, type ClassForm } from "./model";
+import messages from "../i18n/accounts";
+import {
+  defaultGradebookQuery,
+  emptyForm,
+  gradebookQuery,
+  pageCount,
+  SETTING_FIELDS,
+  settingsBody,
+  settingsForm,
+  sortBy,
+  validateForm,
+  type ClassForm,
+} from "./model";
 
-function form(settings: Record<string, string>, name = "力学 1 班", teacher = "王老师"): ClassForm {
+function form(settings: Record<string, string>, name = "力学 1 班"): ClassForm {
   const f = emptyForm();
   f.name = name;
-  f.teacher_name = teacher;
   Object.assign(f.settings, settings);
   return f;
 }
 const fields = (f: ClassForm) => validateForm(f).map((e) => `${e.field}:${e.code}`);
 
 describe("teacher settings form (SPEC §2.11 ranges)", () => {
-  it("accepts an empty form with a name and a teacher", () => {
+  it("accepts an empty form with a name", () => {
     expect(validateForm(form({}))).toEqual([]);
   });
-  it("requires the class name and the teacher's name, in both languages", () => {
-    const errs = validateForm(form({}, " ", ""));
-    expect(errs.map((e) => e.field)).toEqual(["name", "teacher_name"]);
+  it("requires the class name, in both languages", () => {
+    const errs = validateForm(form({}, " "));
+    expect(errs.map((e) => e.field)).toEqual(["name"]);
     for (const e of errs) {
       expect(e.message).toMatch(/[\u4e00-\u9fff]/);
       expect(e.message_en).toMatch(/^enter /);
@@ -105,75 +115,52 @@ describe("settings body", () => {
       rel_tol: 0.01,
     });
   });
-  it("has a form entry for every SPEC §2.11 gait key and the three other settings", () => {
+  it("has a form entry for every SPEC §2.11 gait key and the four other settings", () => {
     expect(SETTING_FIELDS.map((f) => f.field).sort()).toEqual(
-      ["T_su_s", "T_sw_s", "H_mm", "h_max_mm", "a1", "a2", "k_S", "mu"].map((k) => `gait.${k}`).concat(["dt_s", "s_ref", "rel_tol"]).sort(),
+      ["T_su_s", "T_sw_s", "H_mm", "h_max_mm", "a1", "a2", "k_S", "mu"].map((k) => `gait.${k}`).concat(["dt_s", "graded_dt_s", "s_ref", "rel_tol"]).sort(),
     );
   });
-});
-
-const attempt = (over: Partial<AttemptSummary>): AttemptSummary => ({
-  attempt_id: "a",
-  created_at: "2026-01-01T00:00:00Z",
-  finished_at: null,
-  grade: null,
-  graded_run_id: null,
-  next_step: 1,
-  quiz_max: 60,
-  quiz_points: 0,
-  runs: 0,
-  stability_max: 40,
-  stability_points: null,
-  status: "in_progress",
-  student_name: "张三",
-  student_number: "2024001",
-  ...over,
-});
-
-describe("results table", () => {
-  it("shows a fresh attempt as 0 steps done, next the intro, no points", () => {
-    const [r] = resultRows([attempt({})]);
-    expect(r).toMatchObject({ name: "张三", number: "2024001", stepsDone: 0, nextStep: "intro", quiz: "0 / 60", stability: "–", grade: "–", runs: 0, graded: false, finished: false });
+  it("reads a class's saved settings back into the form (the round trip is the identity)", () => {
+    const saved = { gait: { mu: 0.5, T_su_s: 12 }, rel_tol: 0.01, graded_dt_s: 0.02 };
+    const f = settingsForm(saved);
+    expect(f["gait.mu"]).toBe("0.5");
+    expect(f["gait.a1"]).toBe("");
+    expect(settingsBody(f)).toEqual(saved);
   });
-  it("counts next_step − 1 steps done and names the next one", () => {
-    // next_step 9 = the walk (steps 1–8 saved)
-    expect(resultRows([attempt({ next_step: 9 })])[0]).toMatchObject({ stepsDone: 8, nextStep: "walk" });
-    // a fall sends the student back to step 4 (instruments)
-    expect(resultRows([attempt({ next_step: 4, runs: 1 })])[0]).toMatchObject({ stepsDone: 3, nextStep: "instruments", runs: 1, graded: false });
-    // next_step 14: all 13 done
-    expect(resultRows([attempt({ next_step: 14 })])[0]).toMatchObject({ stepsDone: 13, nextStep: null });
+  it("states the SPEC §2 defaults (H and h_max come from the legs)", () => {
+    const d = Object.fromEntries(SETTING_FIELDS.map((f) => [f.field, f.specDefault]));
+    // SPEC §2.1's example document: T_su = T_sw = 10 s, a1 0.5, a2 0.25, k_S 0.4, μ 0.1, Δt 0.01 s, s_ref 1.0
+    expect(d).toMatchObject({ "gait.T_su_s": 10, "gait.T_sw_s": 10, "gait.a1": 0.5, "gait.a2": 0.25, "gait.k_S": 0.4, "gait.mu": 0.1 });
+    expect(d).toMatchObject({ dt_s: 0.01, graded_dt_s: 0.01, s_ref: 1, rel_tol: 0.005, "gait.H_mm": null, "gait.h_max_mm": null });
   });
-  it("shows points, the grade and the finished flag as the service sends them", () => {
-    const [r] = resultRows([
-      attempt({ next_step: 14, quiz_points: 45, stability_points: 32.456, grade: 77.456, graded_run_id: 3, runs: 2, status: "finished", finished_at: "2026-01-01T01:00:00Z" }),
-    ]);
-    expect(r).toMatchObject({ quiz: "45 / 60", stability: "32.46 / 40", grade: "77.46", runs: 2, graded: true, finished: true });
-  });
-  it("keeps the service's order", () => {
-    const rows = resultRows([attempt({ attempt_id: "2", student_number: "b" }), attempt({ attempt_id: "1", student_number: "a" })]);
-    expect(rows.map((r) => r.number)).toEqual(["b", "a"]);
+  it("checks that the graded Δt divides the phases as well", () => {
+    expect(fields(form({ graded_dt_s: "0.03" }))).toEqual(["graded_dt_s:E_TIMING", "graded_dt_s:E_TIMING"]);
+    expect(fields(form({ graded_dt_s: "0.02" }))).toEqual([]);
   });
 });
 
-describe("tokens in localStorage", () => {
-  it("keeps one token per class code (case-insensitive) and survives a storage that throws", () => {
-    const m = new Map<string, string>();
-    const store = { setItem: (k: string, v: string) => void m.set(k, v), getItem: (k: string) => m.get(k) ?? null };
-    saveToken(store, "abc123", "t1");
-    saveToken(store, "XYZ999", "t2");
-    expect(loadToken(store, " ABC123 ")).toBe("t1");
-    expect(loadToken(store, "xyz999")).toBe("t2");
-    expect(loadToken(store, "nope")).toBe("");
-    const broken = {
-      setItem: () => {
-        throw new Error("quota");
-      },
-      getItem: () => {
-        throw new Error("denied");
-      },
-    };
-    expect(() => saveToken(broken, "a", "b")).not.toThrow();
-    expect(loadToken(broken, "a")).toBe("");
+describe("gradebook query", () => {
+  it("leaves the defaults out", () => {
+    expect(gradebookQuery(defaultGradebookQuery())).toBe("");
+  });
+  it("passes sort, order, filter, search and page to the server", () => {
+    const q = { ...defaultGradebookQuery(), sort: "grade" as const, order: "desc" as const, q: " 张 ", status: "fell" as const, page: 3, pageSize: 20 };
+    expect(Object.fromEntries(new URLSearchParams(gradebookQuery(q)))).toEqual({ sort: "grade", order: "desc", q: "张", status: "fell", page: "3", page_size: "20" });
+  });
+  it("exports with the same sort and filters but without paging", () => {
+    const q = { ...defaultGradebookQuery(), sort: "name" as const, status: "completed" as const, page: 4 };
+    expect(Object.fromEntries(new URLSearchParams(gradebookQuery(q, "xlsx")))).toEqual({ sort: "name", status: "completed", format: "xlsx" });
+  });
+  it("flips the order on the same column and starts another column ascending, on page 1", () => {
+    const a = sortBy({ ...defaultGradebookQuery(), page: 5 }, "grade");
+    expect([a.sort, a.order, a.page]).toEqual(["grade", "asc", 1]);
+    const b = sortBy(a, "grade");
+    expect([b.sort, b.order]).toEqual(["grade", "desc"]);
+    expect(sortBy(b, "grade").order).toBe("asc");
+    expect(sortBy(b, "name").order).toBe("asc");
+  });
+  it("counts pages (at least one)", () => {
+    expect([pageCount(0, 50), pageCount(50, 50), pageCount(51, 50), pageCount(500, 20)]).toEqual([1, 1, 2, 25]);
   });
 });
 

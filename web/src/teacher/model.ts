@@ -1,11 +1,8 @@
-// The teacher page's model: the class settings form (SPEC §2.11 ranges), the results table, the
-// tokens kept in localStorage. Pure functions; the component only renders them.
-import type { Schemas } from "../api/client";
-import { STEP_IDS, type StepId } from "../model/steps";
+// The teacher pages' model: the class settings form (SPEC §2.11 ranges and defaults) and the
+// gradebook's query. Pure functions; the components only render them.
 import { inRange, rangeText, type FieldError, type Range } from "../model/validate";
 
-export type ClassSettings = Schemas["TeacherSettings"];
-export type AttemptSummary = Schemas["AttemptSummary"];
+export type ClassSettings = { gait?: Record<string, number> } & Record<string, unknown>;
 
 const TOL = 1e-9; // SPEC §2.11 tolerance on the quotient T/Δt
 
@@ -14,18 +11,20 @@ const TOL = 1e-9; // SPEC §2.11 tolerance on the quotient T/Δt
  * student's legs (L1 320 – 420 mm, L2 360 – 480 mm, SPEC §2.5): the page accepts the widest
  * envelope, 0.25·680 – 0.90·900 mm and (0, 480/2] mm; each student's run checks the exact range.
  */
-export const SETTING_FIELDS: { field: string; range: Range }[] = [
-  { field: "gait.T_su_s", range: { lo: 1, hi: 60, unit: "s" } },
-  { field: "gait.T_sw_s", range: { lo: 1, hi: 60, unit: "s" } },
-  { field: "gait.H_mm", range: { lo: 0.25 * (320 + 360), hi: 0.9 * (420 + 480), unit: "mm" } },
-  { field: "gait.h_max_mm", range: { lo: 0, hi: 480 / 2, loOpen: true, unit: "mm" } },
-  { field: "gait.a1", range: { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" } },
-  { field: "gait.a2", range: { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" } },
-  { field: "gait.k_S", range: { lo: 0, hi: 1, loOpen: true, unit: "none" } },
-  { field: "gait.mu", range: { lo: 0, hi: 2, unit: "none" } },
-  { field: "dt_s", range: { lo: 0.001, hi: 0.1, unit: "s" } },
-  { field: "s_ref", range: { lo: 0, hi: 2, loOpen: true, unit: "none" } },
-  { field: "rel_tol", range: { lo: 0, hi: 0.1, loOpen: true, unit: "none" } },
+export const SETTING_FIELDS: { field: string; range: Range; specDefault: number | null }[] = [
+  { field: "gait.T_su_s", range: { lo: 1, hi: 60, unit: "s" }, specDefault: 10 },
+  { field: "gait.T_sw_s", range: { lo: 1, hi: 60, unit: "s" }, specDefault: 10 },
+  // null: computed from the student's legs (H = L1, h_max = L2/4, SPEC §2.11)
+  { field: "gait.H_mm", range: { lo: 0.25 * (320 + 360), hi: 0.9 * (420 + 480), unit: "mm" }, specDefault: null },
+  { field: "gait.h_max_mm", range: { lo: 0, hi: 480 / 2, loOpen: true, unit: "mm" }, specDefault: null },
+  { field: "gait.a1", range: { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" }, specDefault: 0.5 },
+  { field: "gait.a2", range: { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" }, specDefault: 0.25 },
+  { field: "gait.k_S", range: { lo: 0, hi: 1, loOpen: true, unit: "none" }, specDefault: 0.4 },
+  { field: "gait.mu", range: { lo: 0, hi: 2, unit: "none" }, specDefault: 0.1 },
+  { field: "dt_s", range: { lo: 0.001, hi: 0.1, unit: "s" }, specDefault: 0.01 },
+  { field: "graded_dt_s", range: { lo: 0.001, hi: 0.1, unit: "s" }, specDefault: 0.01 },
+  { field: "s_ref", range: { lo: 0, hi: 2, loOpen: true, unit: "none" }, specDefault: 1.0 },
+  { field: "rel_tol", range: { lo: 0, hi: 0.1, loOpen: true, unit: "none" }, specDefault: 0.005 },
 ];
 
 /** The form: each setting's text as typed ("" = not set, the student's value or the default counts). */
@@ -33,12 +32,22 @@ export type SettingsForm = Record<string, string>;
 
 export interface ClassForm {
   name: string;
-  teacher_name: string;
   settings: SettingsForm;
 }
 
 export function emptyForm(): ClassForm {
-  return { name: "", teacher_name: "", settings: Object.fromEntries(SETTING_FIELDS.map((f) => [f.field, ""])) };
+  return { name: "", settings: Object.fromEntries(SETTING_FIELDS.map((f) => [f.field, ""])) };
+}
+
+/** The form of a class's saved settings (`{"gait": {"mu": 0.5}, "rel_tol": 0.005}` -> fields). */
+export function settingsForm(settings: Record<string, unknown> | null | undefined): SettingsForm {
+  const form: SettingsForm = Object.fromEntries(SETTING_FIELDS.map((f) => [f.field, ""]));
+  const s = settings ?? {};
+  for (const { field } of SETTING_FIELDS) {
+    const v = field.startsWith("gait.") ? (s.gait as Record<string, unknown> | undefined)?.[field.slice(5)] : s[field];
+    if (typeof v === "number") form[field] = String(v);
+  }
+  return form;
 }
 
 /** The numbers the teacher set (a field left empty is absent; text that is not a number is NaN). */
@@ -57,10 +66,13 @@ export function validateForm(form: ClassForm): FieldError[] {
   if (!form.name.trim()) {
     errors.push({ field: "name", code: "E_REQUIRED", message: "请填写班级名称", message_en: "enter the class name" });
   }
-  if (!form.teacher_name.trim()) {
-    errors.push({ field: "teacher_name", code: "E_REQUIRED", message: "请填写教师姓名", message_en: "enter the teacher's name" });
-  }
-  const v = parsedSettings(form.settings);
+  return [...errors, ...validateSettings(form.settings)];
+}
+
+/** The errors of the settings alone (the class settings page). */
+export function validateSettings(settings: SettingsForm): FieldError[] {
+  const errors: FieldError[] = [];
+  const v = parsedSettings(settings);
   const ok: Record<string, number> = {};
   for (const { field, range } of SETTING_FIELDS) {
     if (!(field in v)) continue;
@@ -90,8 +102,8 @@ export function validateForm(form: ClassForm): FieldError[] {
       message_en: `a1 + a2 = ${ok["gait.a1"] + ok["gait.a2"]} must be below 1 (rectangle trajectory)`,
     });
   }
-  if ("dt_s" in ok) {
-    const dt = ok.dt_s;
+  for (const key of ["dt_s", "graded_dt_s"].filter((k) => k in ok)) {
+    const dt = ok[key];
     // a phase the teacher leaves open keeps the student's value; the SPEC default is 10 s
     const phases = (["gait.T_su_s", "gait.T_sw_s"] as const).filter((f) => !(f in v) || f in ok);
     for (const f of phases) {
@@ -99,7 +111,7 @@ export function validateForm(form: ClassForm): FieldError[] {
       const q = T / dt;
       if (Math.abs(q - Math.round(q)) > TOL) {
         errors.push({
-          field: "dt_s",
+          field: key,
           code: "E_TIMING",
           message: `Δt = ${dt} s 不能整除 ${f} = ${T} s`,
           message_en: `Δt = ${dt} s does not divide ${f} = ${T} s`,
@@ -123,65 +135,44 @@ export function settingsBody(form: SettingsForm): ClassSettings {
   return out;
 }
 
-// --- the results table ---------------------------------------------------------------------------
+// --- the gradebook --------------------------------------------------------------------------------
 
-export interface ResultRow {
-  id: string;
-  name: string;
-  number: string;
-  /** Steps done (0 – 13) and the next step's id (null once all 13 are done). */
-  stepsDone: number;
-  nextStep: StepId | null;
-  quiz: string;
-  stability: string;
-  grade: string;
-  runs: number;
-  graded: boolean;
-  finished: boolean;
+export const GRADEBOOK_SORTS = ["student_number", "name", "attempts", "grade", "quiz_points", "s_bar", "stability_points", "time_used_s", "status"] as const;
+export type GradebookSort = (typeof GRADEBOOK_SORTS)[number];
+export const RUN_FILTERS = ["completed", "fell", "unreachable", "no_run", "not_started"] as const;
+
+export interface GradebookQuery {
+  sort: GradebookSort;
+  order: "asc" | "desc";
+  q: string;
+  status: (typeof RUN_FILTERS)[number] | "";
+  page: number;
+  pageSize: number;
 }
 
-const N_STEPS = STEP_IDS.length; // 13
+export const defaultGradebookQuery = (): GradebookQuery => ({ sort: "student_number", order: "asc", q: "", status: "", page: 1, pageSize: 50 });
 
-/** One row per attempt, in the service's order (creation time). */
-export function resultRows(attempts: AttemptSummary[]): ResultRow[] {
-  return attempts.map((a) => {
-    const done = Math.min(Math.max(a.next_step - 1, 0), N_STEPS);
-    return {
-      id: a.attempt_id,
-      name: a.student_name,
-      number: a.student_number,
-      stepsDone: done,
-      nextStep: done < N_STEPS ? STEP_IDS[done] : null,
-      quiz: `${a.quiz_points} / ${a.quiz_max}`,
-      stability: a.stability_points === null ? "–" : `${fmt(a.stability_points)} / ${a.stability_max}`,
-      grade: a.grade === null ? "–" : fmt(a.grade),
-      runs: a.runs,
-      graded: a.graded_run_id !== null,
-      finished: a.status === "finished",
-    };
-  });
+/**
+ * The query string of GET /api/classes/{code}/gradebook (the server sorts, filters and pages;
+ * defaults are left out). An export carries the sort and filters but no page (it has every row).
+ */
+export function gradebookQuery(g: GradebookQuery, format: "json" | "csv" | "xlsx" = "json"): string {
+  const p = new URLSearchParams();
+  if (g.sort !== "student_number") p.set("sort", g.sort);
+  if (g.order !== "asc") p.set("order", g.order);
+  if (g.q.trim()) p.set("q", g.q.trim());
+  if (g.status) p.set("status", g.status);
+  if (format === "json") {
+    if (g.page > 1) p.set("page", String(Math.floor(g.page)));
+    if (g.pageSize !== 50) p.set("page_size", String(g.pageSize));
+  } else p.set("format", format);
+  return p.toString();
 }
 
-function fmt(x: number): string {
-  return String(Number(x.toFixed(2)));
+/** Clicking a column: the same column flips the order, another sorts ascending; back to page 1. */
+export function sortBy(g: GradebookQuery, sort: GradebookSort): GradebookQuery {
+  return { ...g, sort, order: g.sort === sort && g.order === "asc" ? "desc" : "asc", page: 1 };
 }
 
-// --- tokens ---------------------------------------------------------------------------------------
+export const pageCount = (total: number, pageSize: number): number => Math.max(1, Math.ceil(total / pageSize));
 
-const KEY = (code: string) => `quadlab.teacher_token.${code.trim().toUpperCase()}`;
-
-export function saveToken(store: Pick<Storage, "setItem">, code: string, token: string): void {
-  try {
-    store.setItem(KEY(code), token);
-  } catch {
-    /* private mode or full storage: the teacher still has the token on screen */
-  }
-}
-
-export function loadToken(store: Pick<Storage, "getItem">, code: string): string {
-  try {
-    return store.getItem(KEY(code)) ?? "";
-  } catch {
-    return "";
-  }
-}

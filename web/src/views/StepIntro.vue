@@ -1,6 +1,13 @@
 <script setup lang="ts">
 import { ref } from "vue";
 import { loadShared, state } from "../stores/experiment";
+import { formatRoute, navigate, type Route } from "../router";
+import { session } from "../stores/session";
+
+function go(e: MouseEvent, r: Route) {
+  e.preventDefault();
+  navigate(r);
+}
 
 const code = ref(new URLSearchParams(location.search).get("design") ?? "");
 const loaded = ref("");
@@ -31,16 +38,23 @@ if (code.value) void load();
     </div>
     <p>{{ $t("intro.order") }}</p>
     <p>{{ $t("intro.lowg") }}</p>
+    <p v-if="state.enrolledClass" class="banner" data-testid="enrolled-class">
+      {{ $t("acc.enrolled", { name: session.class?.name ?? state.enrolledClass, code: state.enrolledClass, number: state.student.number }) }}
+    </p>
+    <p v-else class="banner" data-testid="guest-note">
+      {{ $t("acc.guest") }} {{ $t("acc.guestOr") }}
+      <a :href="formatRoute({ name: 'login' })" data-testid="intro-login" @click="go($event, { name: 'login' })">{{ $t("acc.login") }}</a>
+      {{ $t("acc.or") }}
+      <a :href="formatRoute({ name: 'enrol' })" data-testid="intro-enrol" @click="go($event, { name: 'enrol' })">{{ $t("acc.enrol") }}</a>.
+    </p>
     <div class="form-grid">
-      <label>{{ $t("intro.name") }} <input v-model="state.student.name" data-testid="field-student-name" /></label>
-      <label>{{ $t("intro.studentNumber") }} <input v-model="state.student.number" data-testid="field-student-number" /></label>
-      <label>{{ $t("intro.classCode") }} <input v-model="state.student.classCode" data-testid="field-class-code" /></label>
+      <label>{{ $t("intro.name") }} <input v-model="state.student.name" :readonly="!!state.enrolledClass || !!state.attempt" data-testid="field-student-name" /></label>
+      <label>{{ $t("intro.studentNumber") }} <input v-model="state.student.number" :readonly="!!state.enrolledClass || !!state.attempt" data-testid="field-student-number" /></label>
     </div>
     <div class="row">
       <label>{{ $t("intro.loadCode") }} <input v-model="code" data-testid="field-share-code" /></label>
       <button type="button" data-testid="btn-load-design" @click="load">{{ $t("intro.load") }}</button>
       <span v-if="loaded" data-testid="design-loaded">{{ $t("intro.loaded", { code: loaded }) }}</span>
     </div>
-    <p class="muted"><a :href="$i18n.locale === 'en' ? '/?teacher&lang=en' : '/?teacher'" data-testid="teacher-link">{{ $t("teacher.link") }}</a></p>
   </section>
 </template>

@@ -98,7 +98,7 @@ async function downloadPdf() {
         <RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /> — {{ q.submitted ? `${formatAny(q.answer)} · ${q.points ?? 0}/5` : "—" }}
       </li>
     </ol>
-    <p><b>{{ $t("result.grade") }}:</b> {{ state.finished?.grade ?? "—" }} ({{ $t("result.quiz") }} {{ state.finished?.quiz_points ?? quizPoints }} / 60)</p>
+    <p><b>{{ $t("result.grade") }}:</b> {{ state.finished?.grade ?? "—" }} ({{ $t("result.quiz") }} {{ state.finished?.quiz_points ?? (state.questions.some((q) => q.submitted && q.points == null) ? $t("release.notReleased") : quizPoints) }} / 60)</p>
     <span class="muted" hidden>{{ t("app.title") }}</span>
     </div>
   </section>

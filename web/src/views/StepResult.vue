@@ -15,6 +15,8 @@ const r = computed(() => state.result);
 const fallTime = computed(() => r.value?.summary.first_exit?.t_s ?? r.value?.summary.unreachable?.t_s);
 const stab = computed(() => (r.value?.status === "completed" ? r.value.summary.score.stability_points_rounded : 0));
 const total = computed(() => state.finished?.grade ?? null);
+// before release (the class's policy) the points of the answers are not shown: only "recorded"
+const released = computed(() => !state.questions.some((q) => q.submitted && (q.points === null || q.points === undefined)));
 </script>
 
 <template>
@@ -31,7 +33,10 @@ const total = computed(() => state.finished?.grade ?? null);
     </template>
     <template v-else>
       <table class="grade" data-testid="grade-table">
-        <tr><th>{{ $t("result.quiz") }}</th><td data-testid="quiz-points">{{ state.finished?.quiz_points ?? quizPoints }} / 60</td></tr>
+        <tr>
+          <th>{{ $t("result.quiz") }}</th>
+          <td data-testid="quiz-points">{{ released ? `${state.finished?.quiz_points ?? quizPoints} / 60` : $t("release.notReleased") }}</td>
+        </tr>
         <tr><th>{{ $t("result.stability") }}</th><td data-testid="stability-points">{{ state.finished?.stability_points ?? stab }} / 40</td></tr>
         <tr v-if="total !== null"><th>{{ $t("result.grade") }}</th><td data-testid="grade-total"><b>{{ total }}</b> / 100</td></tr>
       </table>
@@ -43,7 +48,7 @@ const total = computed(() => state.finished?.grade ?? null);
       <tr v-for="(q, i) in state.questions" :key="q.id">
         <td>{{ i + 1 }}</td>
         <td><RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /></td>
-        <td class="pts">{{ q.submitted ? `${q.points ?? 0} / 5` : "—" }}</td>
+        <td class="pts">{{ q.submitted ? (q.points === null || q.points === undefined ? $t("release.recorded") : `${q.points} / 5`) : "—" }}</td>
         <td><KatexFormula v-if="q.submitted && q.reference?.formula" :tex="String(q.reference.formula)" :display="false" /></td>
       </tr>
     </table>

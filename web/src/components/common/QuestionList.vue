@@ -58,6 +58,11 @@ function submit(qid: string, kind: string) {
         </button>
         <small v-if="problems[q.id]" class="error" role="alert">{{ $t(problems[q.id]) }}</small>
       </template>
+      <div v-else-if="q.points === null || q.points === undefined" class="feedback recorded" :data-testid="`feedback-${q.id}`">
+        <b data-testid="recorded">{{ $t("release.recorded") }}</b>
+        · {{ $t("quiz.yourAnswer") }}: {{ formatAny(q.answer) }}
+        <div class="muted">{{ state.attemptState?.class_code ? $t("release.recordedNote") : $t("release.recordedFinish") }}</div>
+      </div>
       <div v-else class="feedback" :class="q.correct ? 'ok' : 'bad'" :data-testid="`feedback-${q.id}`">
         <b>{{ q.correct ? $t("quiz.correct") : $t("quiz.wrong") }}</b>
         · {{ $t("quiz.points", { p: q.points ?? 0, max: 5 }) }}
