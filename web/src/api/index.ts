@@ -30,8 +30,11 @@ export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc 
   return { result: data as unknown as ResultDoc };
 }
 
-export async function createAttempt(body: Schemas["AttemptCreate"]): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
-  const s = await unwrap(http.POST("/api/attempts", { body }));
+/** POST /api/attempts: a guest's (name and number, no class) or the logged-in student's (their class). */
+export async function createAttempt(
+  body: { class_code: string } | { student_name: string; student_number: string; class_code: null },
+): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
+  const s = await unwrap(http.POST("/api/attempts", { body: body as Schemas["AttemptCreate"] }));
   return { id: s.attempt_id, token: s.attempt_token ?? null, state: s };
 }
 

@@ -172,3 +172,18 @@ describe("a finished attempt", () => {
     expect(state.steps.current).toBe("report");
   });
 });
+
+describe("the server's step record", () => {
+  it("takes the steps done from the save's answer (a changed design sends the student forward again)", async () => {
+    // the student is on step 3 having done 1–8; re-saving the frame with another design: next_step 4
+    const steps = Array.from({ length: 13 }, (_, i) => ({ number: i + 1, done: i + 1 < 4 }));
+    mockFetch(() => ({ status: 200, body: { steps, next_step: 4 } }));
+    state.attempt = { id: "a1", token: null };
+    state.steps = { current: "frame", done: ["intro", "environment", "frame", "instruments", "legs", "gait", "masses", "kinematics"], runStatus: null };
+    await saveAndNext();
+    expect(state.steps.current).toBe("instruments");
+    expect(state.steps.done).toEqual(["intro", "environment", "frame"]);
+    // an enrolled student's attempt sends no token (the session authorises it)
+    expect(calls[0].token).toBeNull();
+  });
+});

@@ -189,7 +189,15 @@ async function saveAndNextOnce(step: StepId): Promise<void> {
   const ok = await withBusy("save", async () => {
     if (step === "intro") await ensureAttempt();
     // a finished attempt refuses every save (E_FINISHED): what it recorded stands, the student goes on
-    if (state.attempt && !state.finished) await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
+    if (state.attempt && !state.finished) {
+      const saved = await API.saveStep(state.attempt, stepNumber(step), stepInputs(step), stepResult(step));
+      // the server's step record is the judge: a changed design sends the student through the
+      // following steps again (its next_step), as a fall does
+      if (Array.isArray(saved?.steps)) {
+        state.attemptState = saved;
+        state.steps = { ...state.steps, done: doneSteps(saved.steps) };
+      }
+    }
     if (step === "gait") return simulatePreview();
     if (step === "kinematics") return recordRun();
     if (step === "result" && state.attempt && !state.finished) {
