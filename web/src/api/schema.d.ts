@@ -4,7 +4,25 @@
  */
 
 export interface paths {
-    "/api/attempts": {
+    "/api/admin/teachers": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Teachers */
+        get: operations["list_teachers_api_admin_teachers_get"];
+        put?: never;
+        /** Create Teacher */
+        post: operations["create_teacher_api_admin_teachers_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/admin/teachers/{username}": {
         parameters: {
             query?: never;
             header?: never;
@@ -13,7 +31,54 @@ export interface paths {
         };
         get?: never;
         put?: never;
-        /** Create Attempt */
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        /**
+         * Update Teacher
+         * @description Disable or enable a teacher (disabling revokes their sessions), or rename them.
+         */
+        patch: operations["update_teacher_api_admin_teachers__username__patch"];
+        trace?: never;
+    };
+    "/api/admin/teachers/{username}/password": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Reset Teacher Password
+         * @description Set a teacher's new password; their sessions are revoked.
+         */
+        post: operations["reset_teacher_password_api_admin_teachers__username__password_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/attempts": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Attempts
+         * @description The logged-in student's attempts, newest first (in progress, finished, abandoned).
+         */
+        get: operations["list_attempts_api_attempts_get"];
+        put?: never;
+        /**
+         * Create Attempt
+         * @description A student's attempt in their class (session + X-CSRF-Token), or a guest's (answer has its token).
+         */
         post: operations["create_attempt_api_attempts_post"];
         delete?: never;
         options?: never;
@@ -28,7 +93,10 @@ export interface paths {
             path?: never;
             cookie?: never;
         };
-        /** Get Attempt */
+        /**
+         * Get Attempt
+         * @description The attempt state (its student, its guest token; read-only for the class's teacher and admins).
+         */
         get: operations["get_attempt_api_attempts__attempt_id__get"];
         put?: never;
         post?: never;
@@ -84,7 +152,8 @@ export interface paths {
         };
         /**
          * List Questions
-         * @description The attempt's 12 questions; key, formula and points appear only once a question is submitted.
+         * @description The questions of the steps reached, issued now if not yet (key from the design of now, hidden);
+         *     key, formula and points appear only once a question is submitted and released.
          */
         get: operations["list_questions_api_attempts__attempt_id__questions_get"];
         put?: never;
@@ -106,7 +175,7 @@ export interface paths {
         put?: never;
         /**
          * Submit Answer
-         * @description Grade one answer on the server; the first submission counts, a second is refused with 409.
+         * @description Grade one answer on the server against the key stored at issue; the first submission counts.
          */
         post: operations["submit_answer_api_attempts__attempt_id__questions__question_id__answer_post"];
         delete?: never;
@@ -135,6 +204,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/attempts/{attempt_id}/runs/{run_id}": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Run
+         * @description The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay).
+         */
+        get: operations["get_run_api_attempts__attempt_id__runs__run_id__get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/attempts/{attempt_id}/steps/{number}": {
         parameters: {
             query?: never;
@@ -145,7 +234,7 @@ export interface paths {
         get?: never;
         /**
          * Save Step
-         * @description Save a step's inputs (and result); refused if an earlier step is not done (see docs/api.md).
+         * @description Save a step's inputs (the client's result is kept as client_result); see docs/api.md.
          */
         put: operations["save_step_api_attempts__attempt_id__steps__number__put"];
         post?: never;
@@ -175,7 +264,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/classes": {
+    "/api/audit": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Audit Events
+         * @description Admin: every event; a teacher: the events of their own classes.
+         */
+        get: operations["audit_events_api_audit_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/claims": {
         parameters: {
             query?: never;
             header?: never;
@@ -183,6 +292,30 @@ export interface paths {
             cookie?: never;
         };
         get?: never;
+        put?: never;
+        /**
+         * Claim
+         * @description Claim a roster row with its one-time code and set the password: logged in.
+         */
+        post: operations["claim_api_claims_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * List Classes
+         * @description The teacher's own classes (an admin: every class), newest first.
+         */
+        get: operations["list_classes_api_classes_get"];
         put?: never;
         /** Create Class */
         post: operations["create_class_api_classes_post"];
@@ -192,17 +325,135 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
-    "/api/classes/{code}/results": {
+    "/api/classes/{code}": {
         parameters: {
             query?: never;
             header?: never;
             path?: never;
             cookie?: never;
         };
-        /** Class Results */
-        get: operations["class_results_api_classes__code__results_get"];
+        /** Get Class */
+        get: operations["get_class_api_classes__code__get"];
         put?: never;
         post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        /**
+         * Update Class
+         * @description Change settings and policies (audited with the old and new values).
+         */
+        patch: operations["update_class_api_classes__code__patch"];
+        trace?: never;
+    };
+    "/api/classes/{code}/gradebook": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Get Gradebook
+         * @description One row per student: the counted attempt's grade, points per question, s̄, last run, time used.
+         */
+        get: operations["get_gradebook_api_classes__code__gradebook_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/join-code": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /** New Join Code */
+        post: operations["new_join_code_api_classes__code__join_code_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/release": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Release Class
+         * @description Release references, correct/incorrect and points to the class's students (audited).
+         */
+        post: operations["release_class_api_classes__code__release_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/roster": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Import Roster
+         * @description Import a roster (CSV or JSON); each new row's one-time claim code is in the answer only.
+         */
+        post: operations["import_roster_api_classes__code__roster_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/students": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** List Students */
+        get: operations["list_students_api_classes__code__students_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/students/{student_number}/password-reset": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Reset Student Password
+         * @description Clear a student's password and hand out a new one-time claim code (audited).
+         */
+        post: operations["reset_student_password_api_classes__code__students__student_number__password_reset_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -246,6 +497,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/enrolments": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Enrol
+         * @description Enrol in the class of the join code: a new student account, logged in (cookie + csrf_token).
+         */
+        post: operations["enrol_api_enrolments_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/health": {
         parameters: {
             query?: never;
@@ -258,6 +529,31 @@ export interface paths {
         put?: never;
         post?: never;
         delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/session": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /** Current Session */
+        get: operations["current_session_api_session_get"];
+        put?: never;
+        /**
+         * Login
+         * @description Log in: sets the HttpOnly session cookie; the answer's ``csrf_token`` goes in X-CSRF-Token.
+         */
+        post: operations["login_api_session_post"];
+        /**
+         * Logout
+         * @description Log out: the session is revoked in the database and the cookie cleared.
+         */
+        delete: operations["logout_api_session_delete"];
         options?: never;
         head?: never;
         patch?: never;
@@ -295,6 +591,8 @@ export interface components {
             correct?: boolean | null;
             /** Id */
             id: string;
+            /** Issued At */
+            issued_at?: string | null;
             /**
              * Kind
              * @enum {string}
@@ -317,14 +615,18 @@ export interface components {
             /** Prompt Zh */
             prompt_zh: string;
             /** Quiz Points */
-            quiz_points: number;
+            quiz_points: number | null;
+            /** Recorded */
+            recorded: boolean;
             /**
              * Reference
-             * @description only after submission
+             * @description only after submission, once released
              */
             reference?: {
                 [key: string]: unknown;
             } | null;
+            /** Released */
+            released: boolean;
             /** Step */
             step: string;
             /** Step Number */
@@ -340,7 +642,7 @@ export interface components {
         AnswerSubmit: {
             /**
              * Answer
-             * @description a number in the question's unit, or an option letter
+             * @description a JSON number in the question's unit (numeric), or an option letter (choice); checked by the server (422 E_ANSWER)
              */
             answer: number | string;
         };
@@ -366,14 +668,23 @@ export interface components {
             /** Errors */
             errors: components["schemas"]["ApiErrorItem"][];
         };
-        /** AttemptCreate */
+        /**
+         * AttemptCreate
+         * @description A class attempt needs a student session; without ``class_code`` (and no student session) a guest's.
+         */
         AttemptCreate: {
             /** Class Code */
             class_code?: string | null;
-            /** Student Name */
-            student_name: string;
-            /** Student Number */
-            student_number: string;
+            /**
+             * Student Name
+             * @description guests only
+             */
+            student_name?: string | null;
+            /**
+             * Student Number
+             * @description guests only
+             */
+            student_number?: string | null;
         };
         /** AttemptCreated */
         AttemptCreated: {
@@ -381,9 +692,10 @@ export interface components {
             attempt_id: string;
             /**
              * Attempt Token
-             * @description secret; send it as X-Attempt-Token with every request on this attempt
+             * @description guests only, secret: send it as X-Attempt-Token with every request on this attempt; null for a student's attempt
              */
-            attempt_token: string;
+            attempt_token: string | null;
+            class: components["schemas"]["ClassBrief"] | null;
             /** Class Code */
             class_code: string | null;
             /** Created At */
@@ -395,9 +707,13 @@ export interface components {
             design: {
                 [key: string]: unknown;
             };
+            effective_settings: components["schemas"]["EffectiveSettings"];
             /** Finished At */
             finished_at: string | null;
-            /** Grade */
+            /**
+             * Grade
+             * @description null until released, or without a graded run
+             */
             grade: number | null;
             /** Graded Run Id */
             graded_run_id: number | null;
@@ -409,8 +725,13 @@ export interface components {
             questions_total: number;
             /** Quiz Max */
             quiz_max: number;
-            /** Quiz Points */
-            quiz_points: number;
+            /**
+             * Quiz Points
+             * @description null until released (release policy)
+             */
+            quiz_points: number | null;
+            /** Released */
+            released: boolean;
             /**
              * Return To
              * @description where a failed run sent the student, and why
@@ -430,7 +751,7 @@ export interface components {
              * Status
              * @enum {string}
              */
-            status: "in_progress" | "finished";
+            status: "in_progress" | "finished" | "abandoned";
             /** Steps */
             steps: components["schemas"]["StepState"][];
             /** Student Name */
@@ -446,6 +767,7 @@ export interface components {
         AttemptState: {
             /** Attempt Id */
             attempt_id: string;
+            class: components["schemas"]["ClassBrief"] | null;
             /** Class Code */
             class_code: string | null;
             /** Created At */
@@ -457,9 +779,13 @@ export interface components {
             design: {
                 [key: string]: unknown;
             };
+            effective_settings: components["schemas"]["EffectiveSettings"];
             /** Finished At */
             finished_at: string | null;
-            /** Grade */
+            /**
+             * Grade
+             * @description null until released, or without a graded run
+             */
             grade: number | null;
             /** Graded Run Id */
             graded_run_id: number | null;
@@ -471,8 +797,13 @@ export interface components {
             questions_total: number;
             /** Quiz Max */
             quiz_max: number;
-            /** Quiz Points */
-            quiz_points: number;
+            /**
+             * Quiz Points
+             * @description null until released (release policy)
+             */
+            quiz_points: number | null;
+            /** Released */
+            released: boolean;
             /**
              * Return To
              * @description where a failed run sent the student, and why
@@ -492,7 +823,7 @@ export interface components {
              * Status
              * @enum {string}
              */
-            status: "in_progress" | "finished";
+            status: "in_progress" | "finished" | "abandoned";
             /** Steps */
             steps: components["schemas"]["StepState"][];
             /** Student Name */
@@ -512,7 +843,10 @@ export interface components {
             created_at: string;
             /** Finished At */
             finished_at: string | null;
-            /** Grade */
+            /**
+             * Grade
+             * @description null until released, or without a graded run
+             */
             grade: number | null;
             /** Graded Run Id */
             graded_run_id: number | null;
@@ -520,8 +854,13 @@ export interface components {
             next_step: number;
             /** Quiz Max */
             quiz_max: number;
-            /** Quiz Points */
-            quiz_points: number;
+            /**
+             * Quiz Points
+             * @description null until released (release policy)
+             */
+            quiz_points: number | null;
+            /** Released */
+            released: boolean;
             /** Runs */
             runs: number;
             /** Stability Max */
@@ -532,40 +871,164 @@ export interface components {
              * Status
              * @enum {string}
              */
-            status: "in_progress" | "finished";
+            status: "in_progress" | "finished" | "abandoned";
             /** Student Name */
             student_name: string;
             /** Student Number */
             student_number: string;
         };
+        /** AuditEventView */
+        AuditEventView: {
+            /** Action */
+            action: string;
+            /** Actor */
+            actor: string;
+            /** At */
+            at: string;
+            /** Class Code */
+            class_code: string | null;
+            /** Details */
+            details: {
+                [key: string]: unknown;
+            };
+            /** Id */
+            id: number;
+            /** Role */
+            role: string;
+            /** Target */
+            target: string;
+        };
+        /** ClaimBody */
+        ClaimBody: {
+            /** Claim Code */
+            claim_code: string;
+            /** Join Code */
+            join_code: string;
+            /** Password */
+            password: string;
+            /** Student Number */
+            student_number: string;
+        };
+        /** ClaimCode */
+        ClaimCode: {
+            /** Claim Code */
+            claim_code: string;
+            /** Student Number */
+            student_number: string;
+        };
+        /** ClassBrief */
+        ClassBrief: {
+            /** Closes At */
+            closes_at: string | null;
+            /** Code */
+            code: string;
+            /**
+             * Counting
+             * @enum {string}
+             */
+            counting: "first_completed" | "best" | "last";
+            /** Max Attempts */
+            max_attempts: number | null;
+            /** Name */
+            name: string;
+            /** Opens At */
+            opens_at: string | null;
+            /**
+             * Release Policy
+             * @enum {string}
+             */
+            release_policy: "after_each_question" | "after_finish" | "after_release";
+            /** Released */
+            released: boolean;
+        };
         /** ClassCreate */
         ClassCreate: {
-            /** Name */
-            name: string;
-            settings?: components["schemas"]["TeacherSettings"];
-            /** Teacher Name */
-            teacher_name: string;
-        };
-        /** ClassCreated */
-        ClassCreated: {
-            /** Code */
-            code: string;
-            /** Name */
-            name: string;
+            /** Closes At */
+            closes_at?: string | null;
             /**
-             * Teacher Token
-             * @description secret; send it as X-Teacher-Token to read the class's results
+             * Counting
+             * @default best
+             * @enum {string}
              */
-            teacher_token: string;
-        };
-        /** ClassResults */
-        ClassResults: {
-            /** Attempts */
-            attempts: components["schemas"]["AttemptSummary"][];
-            /** Code */
-            code: string;
+            counting: "first_completed" | "best" | "last";
+            /**
+             * Enrolment Open
+             * @default true
+             */
+            enrolment_open: boolean;
+            /** Max Attempts */
+            max_attempts?: number | null;
             /** Name */
             name: string;
+            /** Opens At */
+            opens_at?: string | null;
+            /**
+             * Release Policy
+             * @default after_release
+             * @enum {string}
+             */
+            release_policy: "after_each_question" | "after_finish" | "after_release";
+            settings?: components["schemas"]["TeacherSettings"];
+        };
+        /** ClassUpdate */
+        ClassUpdate: {
+            /** Closes At */
+            closes_at?: string | null;
+            /** Counting */
+            counting?: ("first_completed" | "best" | "last") | null;
+            /** Enrolment Open */
+            enrolment_open?: boolean | null;
+            /** Max Attempts */
+            max_attempts?: number | null;
+            /** Name */
+            name?: string | null;
+            /** Opens At */
+            opens_at?: string | null;
+            /** Release Policy */
+            release_policy?: ("after_each_question" | "after_finish" | "after_release") | null;
+            settings?: components["schemas"]["TeacherSettings"] | null;
+        };
+        /** ClassView */
+        ClassView: {
+            /** Closes At */
+            closes_at: string | null;
+            /** Code */
+            code: string;
+            /**
+             * Counting
+             * @enum {string}
+             */
+            counting: "first_completed" | "best" | "last";
+            /** Created At */
+            created_at: string;
+            effective_settings: components["schemas"]["EffectiveSettings"];
+            /** Enrolment Open */
+            enrolment_open: boolean;
+            /** Join Code */
+            join_code: string;
+            /** Max Attempts */
+            max_attempts: number | null;
+            /** Name */
+            name: string;
+            /** Opens At */
+            opens_at: string | null;
+            /**
+             * Release Policy
+             * @enum {string}
+             */
+            release_policy: "after_each_question" | "after_finish" | "after_release";
+            /** Released */
+            released: boolean;
+            /** Released At */
+            released_at: string | null;
+            /** Settings */
+            settings: {
+                [key: string]: unknown;
+            };
+            /** Students */
+            students: number;
+            /** Teacher */
+            teacher: string;
             /** Teacher Name */
             teacher_name: string;
         };
@@ -579,6 +1042,82 @@ export interface components {
             document: {
                 [key: string]: unknown;
             };
+        };
+        /** EffectiveSettings */
+        EffectiveSettings: {
+            /** Graded Dt S */
+            graded_dt_s: number;
+            /** Locked */
+            locked: string[];
+            /** Rel Tol */
+            rel_tol: number;
+            /** S Ref */
+            s_ref: number;
+        };
+        /** EnrolBody */
+        EnrolBody: {
+            /** Join Code */
+            join_code: string;
+            /** Name */
+            name: string;
+            /** Password */
+            password: string;
+            /** Student Number */
+            student_number: string;
+        };
+        /** Gradebook */
+        Gradebook: {
+            /** Code */
+            code: string;
+            /**
+             * Counting
+             * @enum {string}
+             */
+            counting: "first_completed" | "best" | "last";
+            /** Page */
+            page: number;
+            /** Page Size */
+            page_size: number;
+            /** Questions */
+            questions: number;
+            /** Rows */
+            rows: components["schemas"]["GradebookRow"][];
+            /** Total */
+            total: number;
+        };
+        /** GradebookRow */
+        GradebookRow: {
+            /** Attempts */
+            attempts: number;
+            /** Claimed */
+            claimed: boolean;
+            /** Counted Attempt Id */
+            counted_attempt_id: string | null;
+            /** Grade */
+            grade: number | null;
+            /**
+             * Last Run
+             * @description status completed | fell (phase, stage, t_s) | unreachable (leg, reason, t_s)
+             */
+            last_run: {
+                [key: string]: unknown;
+            } | null;
+            /** Name */
+            name: string;
+            /** Question Points */
+            question_points: components["schemas"]["QuestionPoints"][];
+            /** Quiz Points */
+            quiz_points: number | null;
+            /** S Bar */
+            s_bar: number | null;
+            /** Stability Points */
+            stability_points: number | null;
+            /** Student Number */
+            student_number: string;
+            /** Time Used S */
+            time_used_s: number | null;
+            /** Username */
+            username: string;
         };
         /** HTTPValidationError */
         HTTPValidationError: {
@@ -610,12 +1149,33 @@ export interface components {
              */
             status: "invalid_input";
         };
+        /** LoginBody */
+        LoginBody: {
+            /** Password */
+            password: string;
+            /** Username */
+            username: string;
+        };
         /** OptionView */
         OptionView: {
             /** Id */
             id: string;
             /** Latex */
             latex: string;
+        };
+        /** PasswordBody */
+        PasswordBody: {
+            /** Password */
+            password: string;
+        };
+        /** QuestionPoints */
+        QuestionPoints: {
+            /** Points */
+            points: number | null;
+            /** Position */
+            position: number;
+            /** Question Id */
+            question_id: string;
         };
         /** QuestionView */
         QuestionView: {
@@ -625,6 +1185,8 @@ export interface components {
             correct?: boolean | null;
             /** Id */
             id: string;
+            /** Issued At */
+            issued_at?: string | null;
             /**
              * Kind
              * @enum {string}
@@ -648,11 +1210,13 @@ export interface components {
             prompt_zh: string;
             /**
              * Reference
-             * @description only after submission
+             * @description only after submission, once released
              */
             reference?: {
                 [key: string]: unknown;
             } | null;
+            /** Released */
+            released: boolean;
             /** Step */
             step: string;
             /** Step Number */
@@ -663,6 +1227,28 @@ export interface components {
             submitted_at?: string | null;
             /** Unit */
             unit: string | null;
+        };
+        /** RosterResult */
+        RosterResult: {
+            /** Students */
+            students: components["schemas"]["RosterRow"][];
+        };
+        /** RosterRow */
+        RosterRow: {
+            /**
+             * Claim Code
+             * @description one-time; shown only in this answer
+             */
+            claim_code: string | null;
+            /** Name */
+            name: string;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "created" | "exists";
+            /** Student Number */
+            student_number: string;
         };
         /** RunRequest */
         RunRequest: {
@@ -717,8 +1303,24 @@ export interface components {
                 [key: string]: unknown;
             } | null;
         };
+        /** SessionView */
+        SessionView: {
+            class: components["schemas"]["ClassBrief"] | null;
+            /**
+             * Csrf Token
+             * @description send it as X-CSRF-Token with every cookie-authenticated write
+             */
+            csrf_token: string;
+            /** Expires At */
+            expires_at: string;
+            user: components["schemas"]["UserView"];
+        };
         /** StepEventView */
         StepEventView: {
+            /** Client Result */
+            client_result: {
+                [key: string]: unknown;
+            } | null;
             /** Ended At */
             ended_at: string;
             /** Inputs */
@@ -744,7 +1346,10 @@ export interface components {
             inputs?: {
                 [key: string]: unknown;
             };
-            /** Result */
+            /**
+             * Result
+             * @description the client's result; kept as client_result
+             */
             result?: {
                 [key: string]: unknown;
             } | null;
@@ -753,6 +1358,13 @@ export interface components {
         };
         /** StepState */
         StepState: {
+            /**
+             * Client Result
+             * @description the client's own result object, as sent
+             */
+            client_result: {
+                [key: string]: unknown;
+            } | null;
             /** Done */
             done: boolean;
             /** Ended At */
@@ -767,7 +1379,10 @@ export interface components {
             number: number;
             /** Repeat Count */
             repeat_count: number;
-            /** Result */
+            /**
+             * Result
+             * @description the server's record of the step
+             */
             result: {
                 [key: string]: unknown;
             } | null;
@@ -778,17 +1393,55 @@ export interface components {
             /** Title Zh */
             title_zh: string;
         };
+        /** StudentRow */
+        StudentRow: {
+            /** Attempts */
+            attempts: number;
+            /** Claimed */
+            claimed: boolean;
+            /** Created At */
+            created_at: string;
+            /** Disabled */
+            disabled: boolean;
+            /** Name */
+            name: string;
+            /** Student Number */
+            student_number: string;
+            /** Username */
+            username: string;
+        };
+        /** TeacherCreate */
+        TeacherCreate: {
+            /**
+             * Display Name
+             * @default
+             */
+            display_name: string;
+            /** Password */
+            password: string;
+            /** Username */
+            username: string;
+        };
         /**
          * TeacherSettings
-         * @description Teacher settings of SPEC §2.11 applied to every attempt of the class, and the quiz tolerance.
+         * @description Teacher settings of SPEC §2.11 applied to every attempt of the class, the quiz tolerance and
+         *     the graded Δt.
          */
         TeacherSettings: {
-            /** Dt S */
+            /**
+             * Dt S
+             * @description locks every run's Δt; must equal graded_dt_s
+             */
             dt_s?: number | null;
             /** Gait */
             gait?: {
                 [key: string]: unknown;
             } | null;
+            /**
+             * Graded Dt S
+             * @description Δt of the runs that count (default 0.01 s)
+             */
+            graded_dt_s?: number | null;
             /**
              * Rel Tol
              * @description relative tolerance of numeric answers
@@ -796,6 +1449,35 @@ export interface components {
             rel_tol?: number | null;
             /** S Ref */
             s_ref?: number | null;
+        };
+        /** TeacherUpdate */
+        TeacherUpdate: {
+            /** Disabled */
+            disabled?: boolean | null;
+            /** Display Name */
+            display_name?: string | null;
+        };
+        /** UserView */
+        UserView: {
+            /** Class Code */
+            class_code: string | null;
+            /** Created At */
+            created_at: string;
+            /** Disabled */
+            disabled: boolean;
+            /** Display Name */
+            display_name: string;
+            /** Id */
+            id: number;
+            /**
+             * Role
+             * @enum {string}
+             */
+            role: "admin" | "teacher" | "student";
+            /** Student Number */
+            student_number: string | null;
+            /** Username */
+            username: string;
         };
         /** ValidationError */
         ValidationError: {
@@ -819,7 +1501,45 @@ export interface components {
 }
 export type $defs = Record<string, never>;
 export interface operations {
-    create_attempt_api_attempts_post: {
+    list_teachers_api_admin_teachers_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UserView"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    create_teacher_api_admin_teachers_post: {
         parameters: {
             query?: never;
             header?: never;
@@ -828,7 +1548,7 @@ export interface operations {
         };
         requestBody: {
             content: {
-                "application/json": components["schemas"]["AttemptCreate"];
+                "application/json": components["schemas"]["TeacherCreate"];
             };
         };
         responses: {
@@ -838,7 +1558,87 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["AttemptCreated"];
+                    "application/json": components["schemas"]["UserView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Conflict */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    update_teacher_api_admin_teachers__username__patch: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                username: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["TeacherUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UserView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Not Found */
@@ -861,12 +1661,181 @@ export interface operations {
             };
         };
     };
+    reset_teacher_password_api_admin_teachers__username__password_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                username: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["PasswordBody"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["UserView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    list_attempts_api_attempts_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AttemptSummary"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    create_attempt_api_attempts_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["AttemptCreate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AttemptCreated"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Conflict */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
     get_attempt_api_attempts__attempt_id__get: {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -882,6 +1851,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AttemptState"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -917,8 +1895,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -934,6 +1912,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["StepEventView"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -969,8 +1956,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -986,6 +1973,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AttemptState"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1030,8 +2026,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -1047,6 +2043,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["QuestionView"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1082,8 +2087,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 question_id: string;
@@ -1104,6 +2109,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AnswerResult"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1148,8 +2162,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -1169,6 +2183,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["RunResponse"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1209,12 +2232,76 @@ export interface operations {
             };
         };
     };
+    get_run_api_attempts__attempt_id__runs__run_id__get: {
+        parameters: {
+            query?: {
+                timeseries_stride?: number;
+            };
+            header?: {
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
+            };
+            path: {
+                run_id: number;
+                attempt_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     save_step_api_attempts__attempt_id__steps__number__put: {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 number: number;
@@ -1235,6 +2322,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AttemptState"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1279,8 +2375,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description the attempt token */
-                "x-attempt-token"?: string | null;
+                /** @description a guest attempt's token */
+                "X-Attempt-Token"?: string | null;
             };
             path: {
                 number: number;
@@ -1297,6 +2393,15 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["AttemptState"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1337,6 +2442,164 @@ export interface operations {
             };
         };
     };
+    audit_events_api_audit_get: {
+        parameters: {
+            query?: {
+                class_code?: string | null;
+                limit?: number;
+                before_id?: number | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AuditEventView"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    claim_api_claims_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ClaimBody"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionView"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    list_classes_api_classes_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClassView"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
     create_class_api_classes_post: {
         parameters: {
             query?: never;
@@ -1356,7 +2619,25 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ClassCreated"];
+                    "application/json": components["schemas"]["ClassView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Unprocessable Entity */
@@ -1370,13 +2651,10 @@ export interface operations {
             };
         };
     };
-    class_results_api_classes__code__results_get: {
+    get_class_api_classes__code__get: {
         parameters: {
             query?: never;
-            header?: {
-                /** @description the class's teacher token */
-                "X-Teacher-Token"?: string | null;
-            };
+            header?: never;
             path: {
                 code: string;
             };
@@ -1390,7 +2668,447 @@ export interface operations {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["ClassResults"];
+                    "application/json": components["schemas"]["ClassView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    update_class_api_classes__code__patch: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ClassUpdate"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClassView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    get_gradebook_api_classes__code__gradebook_get: {
+        parameters: {
+            query?: {
+                sort?: "student_number" | "name" | "attempts" | "grade" | "quiz_points" | "s_bar" | "stability_points" | "time_used_s" | "status";
+                order?: "asc" | "desc";
+                q?: string | null;
+                status?: ("completed" | "fell" | "unreachable" | "no_run" | "not_started") | null;
+                page?: number;
+                page_size?: number;
+                format?: "json" | "csv" | "xlsx";
+            };
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["Gradebook"];
+                    "application/vnd.openxmlformats-officedocument.spreadsheetml.sheet": unknown;
+                    "text/csv": unknown;
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    new_join_code_api_classes__code__join_code_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClassView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    release_class_api_classes__code__release_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClassView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    import_roster_api_classes__code__roster_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": {
+                    students?: {
+                        name?: string;
+                        student_number?: string;
+                    }[];
+                };
+                "text/csv": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["RosterResult"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    list_students_api_classes__code__students_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["StudentRow"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    reset_student_password_api_classes__code__students__student_number__password_reset_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                student_number: string;
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ClaimCode"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
             /** @description Forbidden */
@@ -1495,6 +3213,66 @@ export interface operations {
             };
         };
     };
+    enrol_api_enrolments_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["EnrolBody"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            201: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionView"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Conflict */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
     health_api_health_get: {
         parameters: {
             query?: never;
@@ -1511,6 +3289,122 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    current_session_api_session_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    login_api_session_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["LoginBody"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["SessionView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    logout_api_session_delete: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            204: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };

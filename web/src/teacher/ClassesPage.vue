@@ -30,7 +30,7 @@ async function create() {
     return;
   }
   try {
-    const c = await Acc.createClass({ name: form.name.trim(), release_policy: form.release_policy });
+    const c = await Acc.createClass({ name: form.name.trim(), release_policy: form.release_policy, counting: "best", enrolment_open: true });
     navigate({ name: "teacherClass", code: c.code });
   } catch (e) {
     errs.set(e);
