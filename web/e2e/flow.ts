@@ -1,6 +1,7 @@
 // Shared steps of the end-to-end tests: a student's clicks, typing and drags through the
 // experiment, screenshots under artifacts/e2e/, and a log of every API response the page saw.
-import { mkdirSync } from "node:fs";
+import { execFileSync } from "node:child_process";
+import { existsSync, mkdirSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { expect, type Page, type Response } from "@playwright/test";
@@ -126,3 +127,35 @@ export async function answerAll(page: Page, guess: (id: string) => number | unde
   }
   return answered;
 }
+
+// --- accounts (issue #6) ------------------------------------------------------------------------
+
+const here = dirname(fileURLToPath(import.meta.url));
+const venvBin = (name: string) => join(here, "..", "..", ".venv", "bin", name);
+
+/** The e2e server's database (playwright.config.ts hands its directory to the workers). */
+export const E2E_DATABASE = `sqlite:///${join(process.env.E2E_DB_DIR ?? "", "e2e.db")}`;
+
+/** A Python with openpyxl (the project's venv, else the system's). */
+export const PYTHON = existsSync(venvBin("python")) ? venvBin("python") : "python3";
+
+/** `quadlab user add --role ROLE USERNAME` on the e2e server's database, the password from QUADLAB_PASSWORD. */
+export function addUser(role: "admin" | "teacher", username: string, password: string, name: string): void {
+  const cmd = existsSync(venvBin("quadlab")) ? [venvBin("quadlab")] : [PYTHON, "-m", "quadlab.cli"];
+  execFileSync(cmd[0], [...cmd.slice(1), "user", "add", "--role", role, username, "--name", name, "--database", E2E_DATABASE], {
+    env: { ...process.env, QUADLAB_PASSWORD: password, PYTHONPATH: join(here, "..", "..", "src") },
+    stdio: "pipe",
+  });
+}
+
+/** Log in through the login page (the header's link). */
+export async function login(page: Page, username: string, password: string): Promise<void> {
+  await page.goto("/login");
+  await page.getByTestId("login-username").fill(username);
+  await page.getByTestId("login-password").fill(password);
+  await page.getByTestId("login-submit").click();
+  await expect(page.getByTestId("user-name")).toBeVisible();
+}
+
+/** A unique suffix for names in one run (the database lives as long as the server). */
+export const uniq = (): string => String(Date.now() % 1_000_000).padStart(6, "0");

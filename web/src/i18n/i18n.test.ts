@@ -39,3 +39,22 @@ describe("merged messages", () => {
     expect(Object.keys(z).sort()).toEqual(Object.keys(e).sort());
   });
 });
+
+describe("message syntax", () => {
+  it("compiles every message of both languages (vue-i18n: '@', '|', braces are syntax)", async () => {
+    const { makeI18n, messages } = await import("./index");
+    const { vi } = await import("vitest");
+    const err = vi.spyOn(console, "error").mockImplementation(() => {});
+    const warn = vi.spyOn(console, "warn").mockImplementation(() => {});
+    for (const locale of ["zh-CN", "en"] as const) {
+      const i18n = makeI18n(locale);
+      for (const key of Object.keys(flatten(messages[locale] as Record<string, unknown>))) {
+        expect(() => i18n.global.t(key, { n: 1, name: "x", code: "C", username: "u", number: "1" }), key).not.toThrow();
+      }
+    }
+    const problems = [...err.mock.calls, ...warn.mock.calls].map((c) => String(c[0]));
+    err.mockRestore();
+    warn.mockRestore();
+    expect(problems).toEqual([]);
+  });
+});

@@ -198,6 +198,9 @@ async function saveAndNextOnce(step: StepId): Promise<void> {
         state.steps = { ...state.steps, done: doneSteps(saved.steps) };
       }
     }
+    // the server issues a step's questions once the student reaches it (GET …/questions)
+    const reached = state.attemptState?.next_step ?? 0;
+    if (step !== "gait" && step !== "kinematics" && state.attempt && reached >= stepNumber("masses")) await refreshQuestions();
     if (step === "gait") return simulatePreview();
     if (step === "kinematics") return recordRun();
     if (step === "result" && state.attempt && !state.finished) {

@@ -66,7 +66,7 @@ function submit(qid: string, kind: string) {
       <div v-else class="feedback" :class="q.correct ? 'ok' : 'bad'" :data-testid="`feedback-${q.id}`">
         <b>{{ q.correct ? $t("quiz.correct") : $t("quiz.wrong") }}</b>
         · {{ $t("quiz.points", { p: q.points ?? 0, max: 5 }) }}
-        <div v-if="q.reference">
+        <div v-if="q.reference" data-testid="reference">
           {{ $t("quiz.reference") }}:
           <KatexFormula v-if="q.reference.formula" :tex="String(q.reference.formula)" :display="false" />
           <span v-if="q.reference.value !== undefined"> = {{ formatAny(q.reference.value) }} {{ stripSpecRefs(String(q.reference.unit ?? "")) }}</span>
