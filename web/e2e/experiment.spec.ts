@@ -197,14 +197,21 @@ test("a student completes a whole experiment and downloads the report", async ({
   await api.settle();
   const answers = api.log.filter((e) => /\/questions\/[^/]+\/answer$/.test(new URL(e.url).pathname) && e.status === 200);
   expect(answers).toHaveLength(12);
-  const graded = answers.map((e) => JSON.parse(e.body) as { id: string; points: number });
+  // a guest's submissions were only recorded (issue #6): no reference, correctness or points
+  for (const e of answers) {
+    const q = JSON.parse(e.body) as Graded & { points: number | null; correct: boolean | null };
+    expect([q.reference, q.points, q.correct], `${q.id} before the attempt is finished`).toEqual([null, null, null]);
+  }
+  // finishing released them: the question list after the finish carries the graded answers
+  const graded = releasedQuestions(api.log);
+  expect(graded).toHaveLength(12);
   expect(quiz).toBe(graded.reduce((s, q) => s + q.points, 0));
   const finished = api.log.filter((e) => /\/finish$/.test(new URL(e.url).pathname) && e.status === 200);
   expect(finished).toHaveLength(1);
   expect((JSON.parse(finished[0].body) as { grade: number }).grade).toBe(grade);
   // the live values are not keys (docs/decisions.md item 19): none of them is a numeric question's reference
-  for (const e of answers) {
-    const ref = (JSON.parse(e.body) as Graded).reference;
+  for (const q of graded) {
+    const ref = q.reference;
     for (const v of Object.values(live)) if (typeof ref?.value === "number") expect(Math.abs(ref.value - v) > 1e-6 * Math.abs(v)).toBe(true);
   }
 
@@ -231,6 +238,15 @@ test("a student completes a whole experiment and downloads the report", async ({
     checkNoKeyBeforeSubmission(api.log, pageTexts);
   });
 });
+
+/** The questions as listed after the finish (released: references and points). */
+function releasedQuestions(log: Seen[]): (Graded & { points: number })[] {
+  const finish = log.find((e) => /\/finish$/.test(new URL(e.url).pathname) && e.status === 200);
+  expect(finish, "the attempt was finished").toBeTruthy();
+  const lists = log.filter((e) => e.seq > finish!.seq && /\/questions$/.test(new URL(e.url).pathname) && e.method === "GET" && e.status === 200);
+  expect(lists.length, "the questions were listed again after the finish").toBeGreaterThan(0);
+  return JSON.parse(lists[lists.length - 1].body);
+}
 
 interface Graded {
   id: string;
@@ -269,16 +285,17 @@ function checkNoKeyBeforeSubmission(log: Seen[], pageTexts: PageText[]): void {
   const path = (e: Seen) => new URL(e.url).pathname;
   const answers = log.filter((e) => /\/questions\/[^/]+\/answer$/.test(path(e)) && e.status === 200);
   expect(answers.length).toBe(12);
+  const released = new Map(releasedQuestions(log).map((q) => [q.id, q]));
   for (const a of answers) {
-    const q = JSON.parse(a.body) as Graded;
-    expect(q.reference, `question ${q.id} has its reference after submission`).not.toBeNull();
+    const q = released.get((JSON.parse(a.body) as Graded).id)!;
+    expect(q?.reference, `question ${q?.id} has its reference once released`).toBeTruthy();
     const before = log.filter((e) => e.seq < a.seq);
     // the question list before submission: no key fields
     for (const e of before.filter((x) => /\/questions$/.test(path(x)) && x.method === "GET")) {
       const list = JSON.parse(e.body) as Array<Record<string, unknown>>;
       const view = (Array.isArray(list) ? list : ((list as { questions?: unknown[] }).questions ?? [])) as Array<Record<string, unknown>>;
       const mine = view.find((v) => v.id === q.id);
-      expect(mine, `question ${q.id} is in the list`).toBeTruthy();
+      if (!mine) continue; // not issued yet (its step not reached): nothing of it was sent
       for (const f of ["reference", "points", "correct", "answer"]) expect(mine![f] ?? null, `${q.id}.${f} before submission`).toBeNull();
       expect(JSON.stringify(mine)).not.toMatch(/toleran|"key"|"value"/);
     }

@@ -1,89 +1,130 @@
-// The teacher's page (issue #3): a teacher creates a class, a student starts an attempt with its
-// code, the teacher sees the student in the results; a second teacher's token is refused for the
-// first class ("a teacher only sees their own classes").
+// The teacher's and the admin's pages (issue #6; the teacher-token page is gone): the admin creates
+// a teacher, disables and re-enables them and resets their password, and sees the audit; the
+// teacher imports a roster (claim codes shown), a student claims their row, the teacher resets the
+// student's password; another teacher cannot open the class (403, shown in both languages).
 import { expect, test } from "@playwright/test";
-import { next, Shots, title } from "./flow";
+import { addUser, login, Shots, uniq } from "./flow";
 
-test("a teacher creates a class, sees its student, and another teacher's token is refused", async ({ page, browser, request }) => {
+const PASSWORD = "correct horse 42";
+
+test("admin: teachers created, disabled, re-enabled, password reset; audit listed", async ({ page, request }) => {
+  const shots = new Shots(page, "admin-");
+  const id = uniq();
+  addUser("admin", `root${id}`, PASSWORD, "管理员");
+  await login(page, `root${id}`, PASSWORD);
+  await expect(page).toHaveURL(/\/admin$/);
+  await expect(page.getByTestId("admin-page")).toBeVisible();
+
+  // a bad password: the server's error next to the field
+  await page.getByTestId("admin-username").fill(`li${id}`);
+  await page.getByTestId("admin-display_name").fill("李老师");
+  await page.getByTestId("admin-password").fill("short");
+  await page.getByTestId("admin-create").click();
+  await expect(page.getByTestId("admin-error-password")).toContainText(/[\u4e00-\u9fff]/);
+  await page.getByTestId("admin-password").fill(PASSWORD);
+  await page.getByTestId("admin-create").click();
+  const row = page.getByTestId(`teacher-row-li${id}`);
+  await expect(row).toContainText("李老师");
+  await expect(page.getByTestId(`teacher-state-li${id}`)).toHaveText("正常");
+
+  // disabled: their login is refused; enabled again: it works
+  await page.getByTestId(`toggle-li${id}`).click();
+  await expect(page.getByTestId(`teacher-state-li${id}`)).toHaveText("已停用");
+  expect((await request.post("/api/session", { data: { username: `li${id}`, password: PASSWORD } })).status()).toBe(401);
+  await page.getByTestId(`toggle-li${id}`).click();
+  await expect(page.getByTestId(`teacher-state-li${id}`)).toHaveText("正常");
+  expect((await request.post("/api/session", { data: { username: `li${id}`, password: PASSWORD } })).status()).toBe(200);
+
+  // a new password: the old one stops working
+  await page.getByTestId(`newpw-li${id}`).fill("another pass 77");
+  await page.getByTestId(`resetpw-li${id}`).click();
+  await expect(page.getByTestId("admin-reset-done")).toContainText(`li${id}`);
+  expect((await request.post("/api/session", { data: { username: `li${id}`, password: PASSWORD } })).status()).toBe(401);
+  expect((await request.post("/api/session", { data: { username: `li${id}`, password: "another pass 77" } })).status()).toBe(200);
+
+  // the audit of those actions
+  await page.reload();
+  const audit = page.getByTestId("admin-audit");
+  for (const action of ["teacher.create", "teacher.update", "teacher.password_reset"]) await expect(audit).toContainText(action);
+  await shots.take("page");
+  await page.getByTestId("lang-en").click();
+  await expect(page.getByTestId(`teacher-state-li${id}`)).toHaveText("active");
+  await shots.take("page-en");
+});
+
+test("roster import with claim codes, a claim, a password reset; another teacher is refused", async ({ page, browser }) => {
   const shots = new Shots(page, "teacher-");
+  const id = uniq();
+  addUser("teacher", `zhou${id}`, PASSWORD, "周老师");
+  addUser("teacher", `wu${id}`, PASSWORD, "吴老师");
 
-  // reachable from the student's intro page
-  await page.goto("/");
-  await page.getByTestId("teacher-link").click();
-  await expect(page).toHaveURL(/\?teacher/);
-  await expect(page.getByTestId("teacher-page")).toBeVisible();
-  await expect(page.getByRole("heading", { level: 1 })).toHaveText("教师页面");
+  // the old teacher page's address leads to the login now (no token flow)
+  await page.goto("/?teacher");
+  await expect(page).toHaveURL(/\/teacher$/);
+  await login(page, `zhou${id}`, PASSWORD);
+  await page.getByTestId("class-name").fill(`名单班 ${id}`);
+  await page.getByTestId("btn-create-class").click();
+  await expect(page.getByTestId("class-page")).toBeVisible();
+  const classCode = new URL(page.url()).pathname.split("/").pop()!;
+  const joinCode = (await page.getByTestId("join-code").textContent())!.trim();
 
-  // a setting outside its SPEC §2.11 range: the error sits next to the field, with the range
-  await page.getByTestId("teacher-field-gait-T_su_s").fill("75");
-  await expect(page.getByTestId("teacher-error-gait-T_su_s")).toHaveText("gait.T_su_s = 75 超出允许范围 1 – 60 s");
-  await page.getByTestId("lang-en").click();
-  await expect(page.getByTestId("teacher-error-gait-T_su_s")).toHaveText("gait.T_su_s = 75 is outside the allowed range 1 – 60 s");
-  await shots.take("invalid-setting");
-  await page.getByTestId("lang-zh-CN").click();
-  await page.getByTestId("teacher-field-gait-T_su_s").fill("");
-  await expect(page.getByTestId("teacher-error-gait-T_su_s")).toHaveCount(0);
+  // roster: a bad row is refused as a whole, with the row named
+  await page.getByTestId("tab-students").click();
+  await page.getByTestId("roster-text").fill("学号,姓名\n2025001,王一\nxx,王二\n");
+  await page.getByTestId("btn-import-roster").click();
+  await expect(page.getByTestId("roster-error").first()).toContainText("xx");
+  await page.getByTestId("roster-text").fill("学号,姓名\n2025001,王一\n2025002,王二\n");
+  await page.getByTestId("btn-import-roster").click();
+  const code1 = (await page.getByTestId("claim-code-2025001").textContent())!.trim();
+  expect(code1).toHaveLength(10);
+  await expect(page.getByTestId("student-row-2025002")).toContainText("未认领");
+  await shots.take("roster");
 
-  await page.getByTestId("teacher-field-name").fill("理论力学 2026 春 1 班");
-  await page.getByTestId("teacher-field-teacher_name").fill("王老师");
-  await page.getByTestId("teacher-field-gait-mu").fill("0.3");
-  const created = page.waitForResponse((r) => r.url().endsWith("/api/classes") && r.request().method() === "POST");
-  await page.getByTestId("teacher-btn-create").click();
-  const body = await (await created).json();
-  expect((await created).status()).toBe(201);
-  await expect(page.getByTestId("teacher-class-code")).toHaveText(body.code);
-  await expect(page.getByTestId("teacher-token")).toHaveText(body.teacher_token);
-  await expect(page.getByTestId("teacher-token-note")).toContainText("妥善保管");
-  expect(await page.evaluate((c) => localStorage.getItem(`quadlab.teacher_token.${c}`), body.code)).toBe(body.teacher_token);
-  await shots.take("created");
+  // the student claims their row with the code, in another browser
+  const sctx = await browser.newContext();
+  const sp = await sctx.newPage();
+  await sp.goto("/claim");
+  await sp.getByTestId("claim-join_code").fill(joinCode);
+  await sp.getByTestId("claim-student_number").fill("2025001");
+  await sp.getByTestId("claim-claim_code").fill("WRONGCODE1");
+  await sp.getByTestId("claim-password").fill(PASSWORD);
+  await sp.getByTestId("claim-submit").click();
+  await expect(sp.locator('[data-testid^="claim-error"]').first()).toBeVisible();
+  await sp.getByTestId("claim-claim_code").fill(code1);
+  await sp.getByTestId("claim-submit").click();
+  await expect(sp.getByTestId("claim-done")).toContainText(`2025001@${classCode}`);
+  await new Shots(sp, "teacher-claim-").take("done");
+  await sctx.close();
+  await page.getByTestId("tab-gradebook").click();
+  await page.getByTestId("tab-students").click();
+  await expect(page.getByTestId("student-row-2025001")).toContainText("已认领");
 
-  // no student yet
-  await page.getByTestId("teacher-btn-open-created").click();
-  await expect(page.getByTestId("teacher-results-empty")).toBeVisible();
+  // the teacher resets the student's password: a new claim code
+  await page.getByTestId("reset-2025001").click();
+  await expect(page.getByTestId("reset-done")).toContainText("2025001");
+  await shots.take("reset");
 
-  // a student (another browser context) starts an attempt with the class code through the UI
-  const student = await browser.newContext();
-  const sp = await student.newPage();
-  await sp.goto("/");
-  await expect(title(sp)).toHaveText(/^1\. /);
-  await sp.getByTestId("field-student-name").fill("陈同学");
-  await sp.getByTestId("field-student-number").fill("20260042");
-  await sp.getByTestId("field-class-code").fill(body.code.toLowerCase());
-  await next(sp, 2);
-  await student.close();
+  // the gradebook lists both roster students; its filter and sort go to the server
+  await page.getByTestId("tab-gradebook").click();
+  await expect(page.getByTestId("gradebook-total")).toContainText("2");
+  const sorted = page.waitForRequest((r) => r.url().includes("/gradebook?") && r.url().includes("sort=name"));
+  await page.getByTestId("sort-name").click();
+  await sorted;
+  const filtered = page.waitForRequest((r) => r.url().includes("q=2025002"));
+  await page.getByTestId("gradebook-search").fill("2025002");
+  await filtered;
+  await expect(page.getByTestId("gradebook-table").locator("tbody tr")).toHaveCount(1);
+  await shots.take("gradebook");
 
-  // the teacher refreshes and sees the student: step 1 done, next the environment, no grade yet
-  await page.getByTestId("teacher-btn-results").click();
-  const row = page.getByTestId("teacher-row-20260042");
-  await expect(row.getByTestId("teacher-cell-name")).toHaveText("陈同学");
-  await expect(row.getByTestId("teacher-cell-progress")).toHaveText("已完成 1/13 步 · 下一步：环境");
-  await expect(row.getByTestId("teacher-cell-quiz")).toHaveText("0 / 60");
-  await expect(row.getByTestId("teacher-cell-grade")).toHaveText("–");
-  await expect(row.getByTestId("teacher-cell-finished")).toHaveText("否");
-  await expect(page.getByTestId("teacher-class-info")).toContainText("共 1 份实验");
-  await shots.take("results");
-  await page.getByTestId("lang-en").click();
-  await expect(row.getByTestId("teacher-cell-progress")).toHaveText("1/13 steps done · next: Environment");
-  await shots.take("results-en");
-
-  // a second teacher's class: its token is refused for the first class (403), in both languages
-  const other = await request.post("/api/classes", { data: { name: "另一个班", teacher_name: "李老师" } });
-  expect(other.status()).toBe(201);
-  const otherToken = (await other.json()).teacher_token as string;
-  const direct = await request.get(`/api/classes/${body.code}/results`, { headers: { "X-Teacher-Token": otherToken } });
-  expect(direct.status()).toBe(403);
-
-  await page.getByTestId("teacher-field-code").fill(body.code);
-  await page.getByTestId("teacher-field-token").fill(otherToken);
-  await page.getByTestId("teacher-btn-results").click();
-  await expect(page.getByTestId("teacher-results-error")).toHaveText("This token is not this class's: the results cannot be shown.");
-  await expect(page.getByTestId("teacher-results-table")).toHaveCount(0);
-  await page.getByTestId("lang-zh-CN").click();
-  await expect(page.getByTestId("teacher-results-error")).toHaveText("该令牌不属于这个班级，无法查看成绩。");
-  await shots.take("forbidden");
-
-  // /#/teacher opens the same page; the code's remembered token fills itself in
-  await page.goto(`/?class=${body.code}#/teacher`);
-  await expect(page.getByTestId("teacher-page")).toBeVisible();
-  await expect(page.getByTestId("teacher-field-token")).toHaveValue(body.teacher_token);
+  // another teacher cannot open this class: the server's 403, in the user's language
+  const octx = await browser.newContext();
+  const op = await octx.newPage();
+  await login(op, `wu${id}`, PASSWORD);
+  await op.goto(`/teacher/class/${classCode}`);
+  await expect(op.getByTestId("class-error")).toContainText(/[\u4e00-\u9fff]/);
+  await expect(op.getByTestId("class-title")).toHaveCount(0);
+  await op.getByTestId("lang-en").click();
+  await expect(op.getByTestId("class-error")).not.toContainText(/[\u4e00-\u9fff]/);
+  await new Shots(op, "teacher-other-").take("forbidden-en");
+  await octx.close();
 });

@@ -205,6 +205,8 @@ async function saveAndNextOnce(step: StepId): Promise<void> {
     if (step === "kinematics") return recordRun();
     if (step === "result" && state.attempt && !state.finished) {
       state.finished = await API.finishAttempt(state.attempt);
+      // finishing may release the references and points (a guest's, or the class's after_finish)
+      await refreshQuestions();
     }
     return true;
   });
@@ -302,7 +304,10 @@ export async function finish(): Promise<void> {
     await API.saveStep(state.attempt!, stepNumber("result"), {}, { quiz_points: quizPoints.value });
     return API.finishAttempt(state.attempt!);
   });
-  if (out) state.finished = out;
+  if (out) {
+    state.finished = out;
+    await withBusy("load", refreshQuestions);
+  }
 }
 
 export async function share(): Promise<void> {
