@@ -50,4 +50,10 @@ test("a guest reloads in the middle of step 5, goes Back, reopens the tab: the s
   await expect(title(again)).toHaveText(/^5\. /);
   await expect(again).toHaveURL(new RegExp(`/attempt/${id}/step/5$`));
   await new Shots(again, "resume-guest-reopened-").take("step5");
+
+  // the guest's list of attempts kept in this browser opens it too
+  await again.getByTestId("nav-mine").click();
+  await expect(again.getByTestId(`attempt-status-${id}`)).toHaveText("进行中");
+  await again.getByTestId(`open-attempt-${id}`).click();
+  await expect(title(again)).toHaveText(/^5\. /);
 });

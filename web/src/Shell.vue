@@ -78,6 +78,7 @@ function go(e: MouseEvent, r: Route) {
         <button type="button" data-testid="btn-logout" @click="doLogout">{{ $t("acc.logout") }}</button>
       </template>
       <template v-else-if="session.checked">
+        <a :href="href({ name: 'mine' })" data-testid="nav-mine" @click="go($event, { name: 'mine' })">{{ $t("acc.guestAttempts") }}</a>
         <a :href="href({ name: 'login' })" data-testid="nav-login" @click="go($event, { name: 'login' })">{{ $t("acc.login") }}</a>
         <a :href="href({ name: 'enrol' })" data-testid="nav-enrol" @click="go($event, { name: 'enrol' })">{{ $t("acc.enrol") }}</a>
       </template>

@@ -2,7 +2,9 @@
 // A logged-in student's attempts (in progress, finished, abandoned), newest first; and the guest
 // attempts this browser keeps a token for.
 import { onMounted, ref } from "vue";
+import * as API from "../api";
 import * as Acc from "../api/accounts";
+import { guestAttempts, loadAttemptToken } from "../model/resume";
 import { navigate } from "../router";
 import { newExperiment } from "../stores/experiment";
 import { session } from "../stores/session";
@@ -15,7 +17,14 @@ const errs = useFormErrors([]);
 async function load() {
   errs.clear();
   try {
-    rows.value = session.user?.role === "student" ? await Acc.myAttempts() : [];
+    if (session.user?.role === "student") rows.value = await Acc.myAttempts();
+    else {
+      // a guest: the attempts whose token this browser kept (unknown or refused ones are left out)
+      const found = await Promise.all(
+        guestAttempts(localStorage).map((id) => API.getAttempt({ id, token: loadAttemptToken(localStorage, id) }).catch(() => null)),
+      );
+      rows.value = found.filter((a): a is API.AttemptState => a !== null) as unknown as Acc.AttemptSummary[];
+    }
   } catch (e) {
     errs.set(e);
   } finally {
@@ -36,7 +45,7 @@ const when = (iso: string) => new Date(iso).toLocaleString();
 
 <template>
   <main data-testid="my-attempts">
-    <h2>{{ $t("acc.myAttempts") }}</h2>
+    <h2>{{ session.user?.role === "student" ? $t("acc.myAttempts") : $t("acc.guestAttempts") }}</h2>
     <p v-for="m in errs.general.value" :key="m" class="error" role="alert">{{ m }}</p>
     <p v-if="loaded && !rows.length" class="muted" data-testid="no-attempts">{{ $t("acc.noAttempts") }}</p>
     <table v-if="rows.length" class="grid" data-testid="attempts-table">
