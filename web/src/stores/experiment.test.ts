@@ -168,7 +168,12 @@ describe("a finished attempt", () => {
     for (let i = 0; i < 11; i++) s = advance(s);
     state.steps = { ...s, runStatus: "completed" };
     await saveAndNext();
-    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual(["PUT /api/attempts/a1/steps/12", "POST /api/attempts/a1/finish"]);
+    // and lists the questions again: finishing may release their references and points
+    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual([
+      "PUT /api/attempts/a1/steps/12",
+      "POST /api/attempts/a1/finish",
+      "GET /api/attempts/a1/questions",
+    ]);
     expect(state.steps.current).toBe("report");
   });
 });
