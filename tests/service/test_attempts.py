@@ -7,7 +7,7 @@ import orjson
 import pytest
 
 from conftest import example
-from quiz_reference import STABILITY_POINTS_ROUNDED, reference_answers
+from quiz_reference import STABILITY_POINTS_ROUNDED, answer
 from student import Student
 
 EX2 = "example2_centre_column"
@@ -15,7 +15,6 @@ EX2 = "example2_centre_column"
 
 def _answer_all(s: Student, step: int, right: bool | None = True) -> int:
     """Answer every question of a step: right or wrong for Example 2, a guess (right None) for other designs."""
-    refs = reference_answers()
     expected_points = 0
     for q in s.questions():
         if q["step_number"] != step or q["submitted"]:
@@ -26,7 +25,7 @@ def _answer_all(s: Student, step: int, right: bool | None = True) -> int:
             expected_points += r.json()["points"]
             continue
         if q["kind"] == "numeric":
-            value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
+            value = answer(q) if right else answer(q) * 1.5 + 7.0
         else:
             value = _correct_letter(s, q) if right else _wrong_letter(s, q)
         r = s.answer(q["id"], value)
@@ -155,15 +154,13 @@ def _scan_for(values, text: str) -> list:
 
 
 def test_no_answer_key_before_submission(client):
-    import quadlab
-    from quadlab.assessment import BY_ID, reference_value
+    from quadlab.assessment import BY_ID
 
     s = Student(client)
     s.ok(1)
     s.design_steps(example(EX2))
-    result = quadlab.simulate(example(EX2))
     qs = s.questions()
-    numeric_keys = [reference_value(BY_ID[q["id"]], result) for q in qs if q["kind"] == "numeric"]
+    numeric_keys = [answer(q) for q in qs if q["kind"] == "numeric" and q["ready"]]
     for body in (client.get(s.url("/questions"), headers=s.headers).text,
                  client.get(s.url(), headers=s.headers).text):
         assert _scan_for([k for k in numeric_keys if k not in (0.0,)], body) == []
@@ -241,9 +238,8 @@ def test_complete_experiment_and_grade(client):
         qs = [q for q in s.questions() if q["step_number"] == step]
         for i, q in enumerate(qs):
             right = not (step == 11 and i > 0)
-            refs = reference_answers()
             if q["kind"] == "numeric":
-                value = refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0
+                value = answer(q) if right else answer(q) * 1.5 + 7.0
             else:
                 value = _correct_letter(s, q) if right else _wrong_letter(s, q)
             out = s.answer(q["id"], value).json()
@@ -371,11 +367,9 @@ def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
     from quadlab.assessment import select_questions
     from quadlab.service import services
 
-    refs = reference_answers()
-
     def big_step7(seed):
         return [q.id for q in select_questions(seed) if q.step == "masses" and q.kind == "numeric"
-                and abs(refs[q.id]) > 10]
+                and q.id in ("M_tot_density", "com_z_pose")]  # keys of tens of kg / hundreds of mm
 
     seed = next(x for x in range(1000) if big_step7(x))
     monkeypatch.setattr(services, "new_seed", lambda: seed)
@@ -386,9 +380,10 @@ def test_teacher_tolerance_applies_to_numeric_answers(client, monkeypatch):
         st.ok(1)
         st.design_steps(example(EX2))
     qid = big_step7(seed)[0]
-    out = s.answer(qid, refs[qid] * 1.03).json()
+    key = answer(next(q for q in s.questions() if q["id"] == qid))
+    out = s.answer(qid, key * 1.03).json()
     assert out["points"] == 5 and out["reference"]["tolerance"] == pytest.approx(0.05 * abs(out["reference"]["value"]))
-    assert plain.answer(qid, refs[qid] * 1.03).json()["points"] == 0
+    assert plain.answer(qid, key * 1.03).json()["points"] == 0
     bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"rel_tol": 0.5}})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "settings.rel_tol"
 

@@ -166,6 +166,21 @@ class OptionView(BaseModel):
     latex: str
 
 
+class ParameterView(BaseModel):
+    name: str
+    symbol: str = Field(description="LaTeX symbol")
+    value: float | str = Field(description="the printed value (a text for a stem choice such as x or z)")
+    unit: str
+
+
+class GivenView(BaseModel):
+    symbol: str = Field(description="LaTeX symbol")
+    label_zh: str
+    label_en: str
+    value: float = Field(description="a value of the student's own design or run, never the key")
+    unit: str
+
+
 class QuestionView(BaseModel):
     id: str
     position: int
@@ -179,6 +194,9 @@ class QuestionView(BaseModel):
     prompt_en: str
     unit: str | None
     options: list[OptionView]
+    parameters: list[ParameterView] = Field(default_factory=list, description="this attempt's drawn parameters")
+    givens: list[GivenView] = Field(default_factory=list, description="the student's own values the question needs")
+    ready: bool = Field(default=True, description="false while the design is not valid (prompt with symbols)")
     submitted: bool
     answer: float | str | None = None
     points: int | None = None

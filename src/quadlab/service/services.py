@@ -325,7 +325,7 @@ def _rel_tol(attempt: Attempt) -> float:
 
 def question_view(attempt: Attempt, row: AttemptQuestion) -> dict[str, Any]:
     q = BY_ID[row.question_id]
-    view = assessment.present(q, attempt.seed)
+    view = assessment.present(q, attempt.seed, design_of(attempt))
     view["position"] = row.position
     view["submitted"] = row.submitted_at is not None
     if row.submitted_at is not None:  # only now: the key, the formula and the points
@@ -378,7 +378,7 @@ def submit_answer(session: Session, attempt: Attempt, question_id: str, answer: 
         if result["status"] == "invalid_input":
             raise invalid_design(result["errors"])
         try:
-            ref = assessment.reference_value(q, result)
+            ref = assessment.reference_value(q, attempt.seed, design, result)
         except KeyUnavailable:
             raise ApiError(409, "E_KEY_UNAVAILABLE", "你当前的设计在仿真中未到达此题所需的时刻，请先修改设计使行走完成。",
                            "your current design stops before the instant this question needs; "

@@ -293,6 +293,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /**
@@ -308,6 +313,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -318,6 +328,12 @@ export interface components {
             prompt_zh: string;
             /** Quiz Points */
             quiz_points: number;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /**
              * Reference
              * @description only after submission
@@ -580,6 +596,25 @@ export interface components {
                 [key: string]: unknown;
             };
         };
+        /** GivenView */
+        GivenView: {
+            /** Label En */
+            label_en: string;
+            /** Label Zh */
+            label_zh: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description a value of the student's own design or run, never the key
+             */
+            value: number;
+        };
         /** HTTPValidationError */
         HTTPValidationError: {
             /** Detail */
@@ -617,12 +652,34 @@ export interface components {
             /** Latex */
             latex: string;
         };
+        /** ParameterView */
+        ParameterView: {
+            /** Name */
+            name: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description the printed value (a text for a stem choice such as x or z)
+             */
+            value: number | string;
+        };
         /** QuestionView */
         QuestionView: {
             /** Answer */
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /**
@@ -638,6 +695,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -646,6 +708,12 @@ export interface components {
             prompt_en: string;
             /** Prompt Zh */
             prompt_zh: string;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /**
              * Reference
              * @description only after submission
