@@ -90,7 +90,7 @@ def _m_shank_section(v: View) -> float:  # SPEC §4.1 m2 = ρ2 A_s L2, A_s = ab 
 
 def _M_tot_density(v: View) -> float:  # SPEC §4.1 M_tot = m_G + 4ρ2 A_s (L1 + L2)
     g = v.g
-    return g["m_G"] + 4 * v["rho"] * g["A_s"] * 1e-6 * (g["L_1"] + g["L_2"]) / 1000
+    return g["m_G"] + v["mp"] + 4 * v["rho"] * g["A_s"] * 1e-6 * (g["L_1"] + g["L_2"]) / 1000
 
 
 def _p_G_replaced(v: View) -> float:  # SPEC §4.2 weighted mean of the placed instruments
@@ -196,8 +196,7 @@ def _feet0(v: View) -> np.ndarray:
 
 def _incircle(v: View) -> float:  # SPEC §4.19 Heron
     P = _feet0(v)
-    X = P[1] + v["lam"] * (P[3] - P[1])
-    tri = [P[0], P[2], X]
+    tri = [P[0], P[2], np.array([v["x"], v["y"]])]
     a, b, c = (math.dist(tri[i], tri[(i + 1) % 3]) for i in range(3))
     p = (a + b + c) / 2
     return math.sqrt(p * (p - a) * (p - b) * (p - c)) / p

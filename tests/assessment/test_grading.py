@@ -9,8 +9,8 @@ from hypothesis import strategies as st
 
 from quadlab.assessment import BY_ID, grade, tolerance
 
-NUM = BY_ID["m_body_wider"]
-CHOICE = BY_ID["zmp_formula"]
+NUM = BY_ID["m_body_resized"]
+CHOICE = BY_ID["zmp_shift_sign"]
 
 
 @pytest.mark.parametrize("key,answer,points", [

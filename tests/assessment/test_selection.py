@@ -7,7 +7,10 @@ from collections import Counter
 import orjson
 import pytest
 
-from quadlab.assessment import BY_ID, KNOWLEDGE_POINTS, QUESTION_STEPS, choice_key, option_order, present, select_questions
+import quadlab
+from quadlab.assessment import (BY_ID, KNOWLEDGE_POINTS, QUESTION_STEPS, choice_key, option_order, present,
+                                reference_value, select_questions)
+from quiz_reference import example2_input
 
 
 @pytest.mark.parametrize("seed", range(200))
@@ -35,7 +38,7 @@ def test_option_order_and_key(seed):
             continue
         order = option_order(seed, qid)
         assert sorted(order) == list(range(len(q.options)))
-        view = present(q, seed)
+        view = present(q, seed, None)
         letter = choice_key(seed, qid)
         shown = {o["id"]: o["latex"] for o in view["options"]}
         assert list(shown) == list(string.ascii_uppercase[:len(q.options)])
@@ -43,16 +46,20 @@ def test_option_order_and_key(seed):
 
 
 def test_correct_option_position_varies():
-    letters = Counter(choice_key(seed, "zmp_formula") for seed in range(200))
+    letters = Counter(choice_key(seed, "zmp_shift_sign") for seed in range(200))
     assert len(letters) == 4 and min(letters.values()) > 20
 
 
 def test_presentation_carries_no_key():
+    doc = example2_input()
+    result = quadlab.simulate(doc)
     for seed in (3, 4):
         for q in select_questions(seed):
-            view = present(q, seed)
-            assert set(view) >= {"prompt_zh", "prompt_en", "unit", "options"}
+            view = present(q, seed, doc)
+            assert set(view) >= {"prompt_zh", "prompt_en", "unit", "options", "parameters", "givens"}
             assert not {"formula", "key", "reference", "tolerance", "correct", "answer"} & set(view)
             text = orjson.dumps(view).decode()
             if q.kind == "numeric":
                 assert q.formula not in text
+                key = reference_value(q, seed, doc, result)
+                assert all(abs(g["value"] - key) > 1e-9 * max(1.0, abs(key)) for g in view["givens"]), q.id

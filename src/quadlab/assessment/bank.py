@@ -187,11 +187,13 @@ _DENSITIES = [rho for rho, _, _ in MATERIALS.values()]
 
 def _draw_density(rng: random.Random, ctx: Context) -> Params:
     rho = on_grid(rng, 1500, 9000, 50, lambda v: all(abs(v - r) >= 0.05 * r for r in _DENSITIES))
-    return {"rho": param(rho, 1, "kg/m³", r"\rho_2'")}
+    return {"rho": param(rho, 1, "kg/m³", r"\rho_2'"), "mp": param(on_grid(rng, 2, 40, 0.5), 0.5, "kg", "m_p")}
 
 
 def _key_density(ctx: Context, p: Params) -> float:
-    return replace_mass(ctx, rho2=_v(p, "rho")).M_tot
+    cells = ctx.design.cell_mass.copy()
+    cells[4] += _v(p, "mp")  # where the payload sits does not change a mass
+    return replace_mass(ctx, rho2=_v(p, "rho"), cell_mass=cells).M_tot
 
 
 def _giv_density(ctx: Context, p: Params) -> list[Given]:
@@ -466,13 +468,16 @@ def _feet0_givens(ctx: Context, legs=(1, 2, 3, 4)) -> list[Given]:
 
 
 def _draw_incircle(rng: random.Random, ctx: Context) -> Params:
-    return {"lam": param(on_grid(rng, 0.05, 0.5, 0.01), 0.01, "", r"\lambda")}
+    P = ctx.initial[1][:, :2] * MM
+    x_back, x_front, half_w = P[1, 0], P[0, 0], abs(P[0, 1])
+    x = on_grid(rng, x_back, x_front - 0.3 * (x_front - x_back), 1)
+    y = on_grid(rng, -0.8 * half_w, 0.8 * half_w, 1)
+    return {"x": param(x, 1, "mm", "x_X"), "y": param(y, 1, "mm", "y_X")}
 
 
 def _key_incircle(ctx: Context, p: Params) -> float:
     P = ctx.initial[1][:, :2]
-    lam = _v(p, "lam")
-    tri = np.stack([P[0], P[2], P[1] + lam * (P[3] - P[1])])
+    tri = np.stack([P[0], P[2], np.array([_v(p, "x"), _v(p, "y")]) / MM])
     return float(stability.incircle_radius(tri) * MM)
 
 
@@ -682,11 +687,12 @@ BANK: tuple[Question, ...] = (
              "kg", r"m_2'=\rho_2\,a'b'\,(L_2+\Delta L_2)",
              _draw_shank, _key_shank, _giv_shank, {"a": "a'", "b": "b'", "dL": r"+\Delta L_2"}, recommended=2),
     _numeric("M_tot_density", "com", "masses",
-             "若你的腿（截面、长度不变）用密度 $\\rho_2'=«rho»$ kg/m³ 的材料制成，机器人的总质量 $M_{tot}'$ 是多少（单位 kg）？",
-             "If your legs (same section and lengths) were made of a material of density $\\rho_2'=«rho»$ kg/m³, "
-             "what would the robot's total mass $M_{tot}'$ be (in kg)?",
-             "kg", r"M_{tot}'=m_G+4\rho_2'A_s(L_1+L_2)",
-             _draw_density, _key_density, _giv_density, {"rho": r"\rho_2'"}, recommended=4),
+             "若你的腿（截面、长度不变）用密度 $\\rho_2'=«rho»$ kg/m³ 的材料制成，并在机架上再加一个 $m_p=«mp»$ kg 的载荷，"
+             "机器人的总质量 $M_{tot}'$ 是多少（单位 kg）？",
+             "If your legs (same section and lengths) were made of a material of density $\\rho_2'=«rho»$ kg/m³ and "
+             "the frame carried an extra payload of $m_p=«mp»$ kg, what would the robot's total mass $M_{tot}'$ be (in kg)?",
+             "kg", r"M_{tot}'=m_G+m_p+4\rho_2'A_s(L_1+L_2)",
+             _draw_density, _key_density, _giv_density, {"rho": r"\rho_2'", "mp": "m_p"}, recommended=4),
     _numeric("p_G_replaced", "com", "masses",
              "若把你放在第 $«cell»$ 格的仪器换成质量 $m'=«m»$ kg 的载荷（放在同一格中心），装载机架质心 ${}^F«comp»_G'$ 是多少（ΣF，单位 mm）？",
              "If the instrument in your cell $«cell»$ were replaced by a payload of mass $m'=«m»$ kg at the same cell "
@@ -840,13 +846,11 @@ BANK: tuple[Question, ...] = (
              "mm", r"x_z=x_c-\frac{z_c\,\ddot x_c'}{\ddot z_c'+g}",
              _draw_zmp, _key_zmp, _giv_zmp, {"t": "t", "ax": r"\ddot x_c'", "az": r"\ddot z_c'"}, recommended=10),
     _numeric("incircle_point", "zmp", "stability",
-             "初始位姿下，取前足 $P_1$、$P_3$ 与后足连线上的点 $X=P_2+\\lambda(P_4-P_2)$（$\\lambda=«lam»$）构成三角形"
-             "（水平投影），其内切圆半径是多少（单位 mm）？",
-             "In the initial pose, take the front feet $P_1$, $P_3$ and the point $X=P_2+\\lambda(P_4-P_2)$ "
-             "($\\lambda=«lam»$) on the back feet's line (horizontal projection). What is the incircle radius of "
-             "this triangle (in mm)?",
+             "初始位姿下，取前足 $P_1$、$P_3$ 与点 $X=(«x»,\\,«y»)$ mm 构成三角形（水平投影），其内切圆半径是多少（单位 mm）？",
+             "In the initial pose, take the front feet $P_1$, $P_3$ and the point $X=(«x»,\\,«y»)$ mm (horizontal "
+             "projection). What is the incircle radius of this triangle (in mm)?",
              "mm", r"r=\frac{\sqrt{p(p-a)(p-b)(p-c)}}{p},\ p=\tfrac{a+b+c}{2}",
-             _draw_incircle, _key_incircle, _giv_feet0, {"lam": r"\lambda"}, recommended=11),
+             _draw_incircle, _key_incircle, _giv_feet0, {"x": "x_X", "y": "y_X"}, recommended=11),
     _numeric("margin_point", "zmp", "stability",
              "初始位姿下若抬起第 $«leg»$ 条腿，点 $(«x»,\\,«y»)$ mm 相对其余三足构成的支撑三角形（水平投影）的稳定裕度 "
              "$\\sigma$ 是多少（在内为正，单位 mm）？",
