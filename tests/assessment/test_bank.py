@@ -242,3 +242,18 @@ def test_no_choice_answer_is_a_formula_the_screens_print():
     for q in CHOICE:
         correct = _norm(q.formula)
         assert not any(correct in s or s in correct for s in shown), q.id
+
+
+def test_two_input_what_ifs_equal_the_engine_run_of_the_changed_design():
+    """An independent route: the design changed as the prompt says, simulated whole, reports the key."""
+    doc, result = DESIGNS["example2_completes"], _result("example2_completes")
+    for seed in range(5):
+        p = {x["name"]: x["value"] for x in present(BY_ID["m_body_resized"], seed, doc)["parameters"]}
+        changed = {**doc, "frame": {**doc["frame"], "length_mm": 900 + p["dl"], "width_mm": 600 + p["dw"]}}
+        assert reference_value(BY_ID["m_body_resized"], seed, doc, result) == pytest.approx(
+            quadlab.simulate(changed)["summary"]["masses_kg"]["frame_plate"], rel=1e-12)
+        p = {x["name"]: x["value"] for x in present(BY_ID["m_shank_section"], seed, doc)["parameters"]}
+        changed = {**doc, "legs": {**doc["legs"], "section": {"type": "rect_solid", "a_mm": p["a"], "b_mm": p["b"]},
+                                   "L2_mm": 420 + p["dL"]}}
+        assert reference_value(BY_ID["m_shank_section"], seed, doc, result) == pytest.approx(
+            quadlab.simulate(changed)["summary"]["masses_kg"]["shank"], rel=1e-12)

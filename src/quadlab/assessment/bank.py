@@ -133,7 +133,7 @@ def _theta(ctx: Context) -> Given:
 def _support_samples(ctx: Context) -> list[int]:
     """Evaluated samples where all four feet are on the ground (t = 0 and the support phases)."""
     n = max(ctx.n_evaluated, 1)
-    return [j for j in range(n) if ctx.schedule.phase[j] != 2]
+    return np.flatnonzero(ctx.schedule.phase[:n] != 2).tolist()
 
 
 # --- step 7: masses and centre of mass ------------------------------------------------------------

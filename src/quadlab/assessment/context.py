@@ -137,7 +137,7 @@ def _stride_one(result: dict[str, Any]) -> bool:
 
 
 _CACHE: OrderedDict[bytes, Context] = OrderedDict()
-_CACHE_SIZE = 16
+_CACHE_SIZE = 8  # a stride-1 result of the default gait is a few MB
 _LOCK = Lock()
 
 
