@@ -235,7 +235,7 @@ def _giv_payload(ctx: Context, p: Params) -> list[Given]:
 
 
 def _draw_pose_angle(rng: random.Random, ctx: Context) -> float:
-    return on_grid(rng, 20, 65, 1, lambda v: abs(v - 45) >= 5)
+    return on_grid(rng, 20, 65, 0.5, lambda v: abs(v - 45) >= 5)
 
 
 def _pose_points(ctx: Context, alpha_deg: float, theta: float) -> tuple[np.ndarray, ...]:
@@ -249,7 +249,7 @@ def _pose_points(ctx: Context, alpha_deg: float, theta: float) -> tuple[np.ndarr
 
 
 def _draw_com_pose(rng: random.Random, ctx: Context) -> Params:
-    return {"alpha": param(_draw_pose_angle(rng, ctx), 1, "°", r"\alpha'")}
+    return {"alpha": param(_draw_pose_angle(rng, ctx), 0.5, "°", r"\alpha'")}
 
 
 def _key_com_pose(ctx: Context, p: Params) -> float:
@@ -268,7 +268,7 @@ def _giv_com_pose(ctx: Context, p: Params) -> list[Given]:
 
 def _draw_O0_pose(rng: random.Random, ctx: Context) -> Params:
     comps = ["x", "z"] if ctx.design.theta > math.radians(0.5) else ["z"]
-    return {"alpha": param(_draw_pose_angle(rng, ctx), 1, "°", r"\alpha_0'"), "comp": _choice(rng, comps, "c")}
+    return {"alpha": param(_draw_pose_angle(rng, ctx), 0.5, "°", r"\alpha_0'"), "comp": _choice(rng, comps, "c")}
 
 
 def _key_O0_pose(ctx: Context, p: Params) -> float:
