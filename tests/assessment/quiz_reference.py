@@ -299,7 +299,7 @@ def answer(view: dict) -> float:
     for p in view["parameters"]:
         if p["name"] == "t":
             v.p["t_text"] = _printed(view, p["value"])
-    return HAND[view["id"]](v)
+    return float(HAND[view["id"]](v))
 
 
 def _printed(view: dict, t: float) -> str:
