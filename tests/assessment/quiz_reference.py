@@ -101,10 +101,9 @@ def _p_G_replaced(v: View) -> float:  # SPEC §4.2 weighted mean of the placed i
     return (mG * cG - mj * cj + v["m"] * cj) / (mG - mj + v["m"])
 
 
-def _com_z_pose(v: View) -> float:  # SPEC §4.13–§4.14 on level ground, β = −2α
+def _com_z_pose(v: View) -> float:  # SPEC §4.13–§4.14 on level ground, feet at z = 0
     g = v.g
-    a = _rad(v["alpha"])
-    b = -2 * a
+    a, b = _rad(v["alpha"]), _rad(v["beta"])
     L1_, L2_ = g["L_1"], g["L_2"]
     h = L1_ * math.cos(a) + L2_ * math.cos(a + b)
     z_thigh = h - L1_ * math.cos(a) / 2
@@ -114,9 +113,9 @@ def _com_z_pose(v: View) -> float:  # SPEC §4.13–§4.14 on level ground, β =
 
 # --- step 8 ----------------------------------------------------------------------------------------
 
-def _O0_pose(v: View) -> float:  # SPEC §4.3 with α0', β0' = −2α0'
+def _O0_pose(v: View) -> float:  # SPEC §4.3 with α0', β0': h0' = L1 cos α0' + L2 cos(α0' + β0')
     g = v.g
-    h = (g["L_1"] + g["L_2"]) * math.cos(_rad(v["alpha"]))
+    h = g["L_1"] * math.cos(_rad(v["alpha"])) + g["L_2"] * math.cos(_rad(v["alpha"] + v["beta"]))
     th = _rad(g[r"\theta"])
     return -h * math.sin(th) if v["comp"] == "x" else h * math.cos(th)
 
@@ -213,9 +212,9 @@ def _margin(v: View) -> float:  # SPEC §4.17, triangle made counter-clockwise
                for A, B in zip(tri, np.roll(tri, -1, axis=0)))
 
 
-def _s_bar(v: View) -> float:  # SPEC §4.20 with r_k + Δr
+def _s_bar(v: View) -> float:  # SPEC §4.20 with σ̄_sw,k − Δσ and r_k + Δr
     g = v.g
-    return sum((g[rf"\bar\sigma_{{su,{k}}}"] + g[rf"\bar\sigma_{{sw,{k}}}"]) / (g[f"r_{{{k}}}"] + v["dr"])
+    return sum((g[rf"\bar\sigma_{{su,{k}}}"] + g[rf"\bar\sigma_{{sw,{k}}}"] - v["ds"]) / (g[f"r_{{{k}}}"] + v["dr"])
                for k in (1, 2, 3, 4)) / 8
 
 

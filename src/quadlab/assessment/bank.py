@@ -212,9 +212,9 @@ def _draw_payload(rng: random.Random, ctx: Context) -> Params:
     centres = cell_centres(ctx.design.l, ctx.design.w)
     pairs = [(c, k) for c in _placed_cells(ctx) for k in (0, 1) if abs(centres[c - 1, k]) > 1e-9]
     cell, comp = rng.choice(pairs)
-    m = on_grid(rng, 2, 30, 0.5, lambda v: all(abs(v - x) >= 1.0 for x in _INSTRUMENT_MASSES))
+    m = on_grid(rng, 2, 30, 0.1, lambda v: all(abs(v - x) >= 1.0 for x in _INSTRUMENT_MASSES))
     return {"cell": integer(cell, "j"), "comp": Param(float(comp), "xy"[comp], "choice", "c"),
-            "m": param(m, 0.5, "kg", "m'")}
+            "m": param(m, 0.1, "kg", "m'")}
 
 
 def _key_payload(ctx: Context, p: Params) -> float:
@@ -234,14 +234,17 @@ def _giv_payload(ctx: Context, p: Params) -> list[Given]:
             _G(f"{{}}^F{c}_{{{cell}}}", f"格 {cell} 中心 {c}", f"centre of cell {cell}, {c}", centre[comp] * MM, "mm")]
 
 
-def _draw_pose_angle(rng: random.Random, ctx: Context) -> float:
-    return on_grid(rng, 20, 65, 0.5, lambda v: abs(v - 45) >= 5)
+def _draw_pose(rng: random.Random, ctx: Context, suffix: str) -> Params:
+    """A standing pose α', β' other than the platform's 45°, −90° (the shank within 80° of vertical)."""
+    a = on_grid(rng, 20, 65, 0.5, lambda v: abs(v - 45) >= 5)
+    b = on_grid(rng, max(-150, -80 - a), min(-10, 10 - a), 1, lambda v: abs(v + 2 * a) >= 3)
+    return {"alpha": param(a, 0.5, "°", rf"\alpha{suffix}'"), "beta": param(b, 1, "°", rf"\beta{suffix}'")}
 
 
-def _pose_points(ctx: Context, alpha_deg: float, theta: float) -> tuple[np.ndarray, ...]:
-    """O, Q, K, P [m] of the robot with every leg at α', β' = −2α' on a slope θ (engine FK)."""
+def _pose_points(ctx: Context, p: Params, theta: float) -> tuple[np.ndarray, ...]:
+    """O, Q, K, P [m] of the robot with every leg at α', β', feet on the slope θ (engine FK)."""
     s = ctx.design
-    a, b = np.full((1, 4), math.radians(alpha_deg)), np.full((1, 4), math.radians(-2 * alpha_deg))
+    a, b = np.full((1, 4), math.radians(_v(p, "alpha"))), np.full((1, 4), math.radians(_v(p, "beta")))
     _, qp = kinematics.leg_vectors(a[0, :1], b[0, :1], s.L1, s.L2)
     O = rot_y(-theta) @ np.array([0.0, 0.0, -qp[0, 2]])
     Q, K, P = kinematics.forward_kinematics(O[None], np.array([theta]), a, b, ctx.OQ_F, s.L1, s.L2)
@@ -249,11 +252,11 @@ def _pose_points(ctx: Context, alpha_deg: float, theta: float) -> tuple[np.ndarr
 
 
 def _draw_com_pose(rng: random.Random, ctx: Context) -> Params:
-    return {"alpha": param(_draw_pose_angle(rng, ctx), 0.5, "°", r"\alpha'")}
+    return _draw_pose(rng, ctx, "")
 
 
 def _key_com_pose(ctx: Context, p: Params) -> float:
-    O, Q, K, P = _pose_points(ctx, _v(p, "alpha"), 0.0)
+    O, Q, K, P = _pose_points(ctx, p, 0.0)
     mp = ctx.mp
     p_c = kinematics.whole_body_com(O[None], np.zeros(1), Q, K, P, mp.p_G_F, mp.m_G, mp.m1, mp.m2)
     return float(p_c[0, 2] * MM)
@@ -268,11 +271,11 @@ def _giv_com_pose(ctx: Context, p: Params) -> list[Given]:
 
 def _draw_O0_pose(rng: random.Random, ctx: Context) -> Params:
     comps = ["x", "z"] if ctx.design.theta > math.radians(0.5) else ["z"]
-    return {"alpha": param(_draw_pose_angle(rng, ctx), 0.5, "°", r"\alpha_0'"), "comp": _choice(rng, comps, "c")}
+    return {**_draw_pose(rng, ctx, "_0"), "comp": _choice(rng, comps, "c")}
 
 
 def _key_O0_pose(ctx: Context, p: Params) -> float:
-    O, *_ = _pose_points(ctx, _v(p, "alpha"), ctx.design.theta)
+    O, *_ = _pose_points(ctx, p, ctx.design.theta)
     return float(O["xz".index(p["comp"].text) * 2] * MM)
 
 
@@ -502,7 +505,8 @@ def _giv_feet0(ctx: Context, p: Params) -> list[Given]:
 def _draw_sbar(rng: random.Random, ctx: Context) -> Params:
     r_min = min(st["incircle_radius_mm"] for st in ctx.result["summary"]["stages"])
     dr = on_grid(rng, -0.5 * r_min, 150, 5, lambda v: abs(v) >= 10)
-    return {"dr": param(dr, 1, "mm", r"\Delta r", signed=True)}
+    ds = on_grid(rng, 5, 40, 1)
+    return {"dr": param(dr, 1, "mm", r"\Delta r", signed=True), "ds": param(ds, 1, "mm", r"\Delta\sigma")}
 
 
 def _stage_means(ctx: Context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
@@ -515,7 +519,7 @@ def _stage_means(ctx: Context) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
 
 def _key_sbar(ctx: Context, p: Params) -> float:
     su, sw, r = _stage_means(ctx)
-    return float(stability.s_bar(su, sw, r + _v(p, "dr")))
+    return float(stability.s_bar(su, sw - _v(p, "ds"), r + _v(p, "dr")))
 
 
 def _giv_sbar(ctx: Context, p: Params) -> list[Given]:
@@ -700,13 +704,13 @@ BANK: tuple[Question, ...] = (
              "mm", r"{}^Fc_G'=\frac{m_G\,{}^Fc_G-m_j\,{}^Fc_j+m'\,{}^Fc_j}{m_G-m_j+m'}",
              _draw_payload, _key_payload, _giv_payload, {"cell": "j", "m": "m'", "comp": "c"}, recommended=3),
     _numeric("com_z_pose", "com", "masses",
-             "若你的机器人站在水平地面上（$\\theta=0$），四条腿都取 $\\alpha'=«alpha»^\\circ$、$\\beta'=-2\\alpha'$（足端在髋正下方），"
-             "整机质心高度 $z_c$ 是多少（单位 mm）？各连杆质心在杆的中点。",
-             "If your robot stood on level ground ($\\theta=0$) with every leg at $\\alpha'=«alpha»^\\circ$, "
-             "$\\beta'=-2\\alpha'$ (each foot under its hip), what would the height $z_c$ of its centre of mass be "
-             "(in mm)? Each link's centre of mass is at its midpoint.",
-             "mm", r"z_c=\frac{m_G h+4m_1\big(h-\tfrac{L_1}{2}\cos\alpha'\big)+4m_2\big(h-L_1\cos\alpha'-\tfrac{L_2}{2}\cos(\alpha'+\beta')\big)}{M_{tot}},\ h=(L_1+L_2)\cos\alpha'",
-             _draw_com_pose, _key_com_pose, _giv_com_pose, {"alpha": r"\alpha'"}),
+             "若你的机器人站在水平地面上（$\\theta=0$，机身水平），四条腿都取 $\\alpha'=«alpha»^\\circ$、$\\beta'=«beta»^\\circ$"
+             "（足端着地），整机质心高度 $z_c$ 是多少（单位 mm）？各连杆质心在杆的中点。",
+             "If your robot stood on level ground ($\\theta=0$, the body level) with every leg at "
+             "$\\alpha'=«alpha»^\\circ$, $\\beta'=«beta»^\\circ$ (feet on the ground), what would the height $z_c$ of "
+             "its centre of mass be (in mm)? Each link's centre of mass is at its midpoint.",
+             "mm", r"z_c=\frac{m_G h+4m_1\big(h-\tfrac{L_1}{2}\cos\alpha'\big)+4m_2\big(h-L_1\cos\alpha'-\tfrac{L_2}{2}\cos(\alpha'+\beta')\big)}{M_{tot}},\ h=L_1\cos\alpha'+L_2\cos(\alpha'+\beta')",
+             _draw_com_pose, _key_com_pose, _giv_com_pose, {"alpha": r"\alpha'", "beta": r"\beta'"}),
     _choice_q("m_G_formula", "com", "masses",
               "装载仪器后机架的质量 $m_G$ 为：",
               "The mass $m_G$ of the loaded frame is:",
@@ -726,13 +730,14 @@ BANK: tuple[Question, ...] = (
 
     # ---- step 8: kinematics ------------------------------------------------------------------
     _numeric("O0_pose", "transforms", "kinematics",
-             "若你的机器人在你的斜坡上以 $\\alpha_0'=«alpha»^\\circ$、$\\beta_0'=-2\\alpha_0'$ 站立（足端在髋正下方、"
+             "若你的机器人在你的斜坡上以 $\\alpha_0'=«alpha»^\\circ$、$\\beta_0'=«beta»^\\circ$ 站立（足端在坡面上、"
              "机身平行于坡面），机身中心 $\\mathbf O(0)=\\mathrm{Rot}(Y,-\\theta)\\,[0,0,h_0']^T$ 的 $«comp»$ 坐标是多少（ΣB，单位 mm）？",
-             "If your robot stood on your slope with $\\alpha_0'=«alpha»^\\circ$, $\\beta_0'=-2\\alpha_0'$ (each foot "
-             "under its hip, the body parallel to the slope), what would the $«comp»$ coordinate of the body centre "
+             "If your robot stood on your slope with $\\alpha_0'=«alpha»^\\circ$, $\\beta_0'=«beta»^\\circ$ (feet on the "
+             "slope, the body parallel to it), what would the $«comp»$ coordinate of the body centre "
              "$\\mathbf O(0)=\\mathrm{Rot}(Y,-\\theta)\\,[0,0,h_0']^T$ be (ΣB, in mm)?",
              "mm", r"h_0'=L_1\cos\alpha_0'+L_2\cos(\alpha_0'+\beta_0'),\ \mathbf O(0)=(-h_0'\sin\theta,0,h_0'\cos\theta)",
-             _draw_O0_pose, _key_O0_pose, _giv_O0_pose, {"alpha": r"\alpha_0'", "comp": "c"}, recommended=6),
+             _draw_O0_pose, _key_O0_pose, _giv_O0_pose, {"alpha": r"\alpha_0'", "beta": r"\beta_0'", "comp": "c"},
+             recommended=6),
     _numeric("z_OD_given", "transforms", "kinematics",
              "保持你第 $«k»$ 阶段的机身目标点 $x_{OD}$ 不变，若坡角为 $\\theta'=«theta»^\\circ$、机身高度为 $H'=«H»$ mm"
              "（垂直于坡面），目标点高度 $z_{OD}$ 是多少（ΣB，单位 mm）？",
@@ -860,12 +865,13 @@ BANK: tuple[Question, ...] = (
              "mm", r"\sigma=\min_{AB}\frac{(x_B-x_A)(y-y_A)-(x-x_A)(y_B-y_A)}{\lVert B-A\rVert}",
              _draw_margin, _key_margin, _giv_feet0, {"leg": "i", "x": "x", "y": "y"}),
     _numeric("s_bar_r_shift", "zmp", "stability",
-             "用你各阶段的平均稳定裕度（见已知量），若每个内切圆半径 $r_k$ 都改变 $\\Delta r=«dr»$ mm，"
-             "相对平均稳定裕度 $\\bar s'$ 是多少？",
+             "用你各阶段的平均稳定裕度（见已知量），若每个摆动相平均裕度 $\\bar\\sigma_{sw,k}$ 都减小 $\\Delta\\sigma=«ds»$ mm，"
+             "每个内切圆半径 $r_k$ 都改变 $\\Delta r=«dr»$ mm，相对平均稳定裕度 $\\bar s'$ 是多少？",
              "With your phase-mean margins (see the given values), what would the relative average stability "
-             "margin $\\bar s'$ be if every incircle radius $r_k$ changed by $\\Delta r=«dr»$ mm?",
-             "", r"\bar s'=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}}{r_k+\Delta r}",
-             _draw_sbar, _key_sbar, _giv_sbar, {"dr": r"\Delta r"}, needs="completed"),
+             "margin $\\bar s'$ be if every swing-phase mean $\\bar\\sigma_{sw,k}$ were $\\Delta\\sigma=«ds»$ mm smaller "
+             "and every incircle radius $r_k$ changed by $\\Delta r=«dr»$ mm?",
+             "", r"\bar s'=\frac18\sum_{k=1}^{4}\frac{\bar\sigma_{su,k}+\bar\sigma_{sw,k}-\Delta\sigma}{r_k+\Delta r}",
+             _draw_sbar, _key_sbar, _giv_sbar, {"dr": r"\Delta r", "ds": r"\Delta\sigma"}, needs="completed"),
     _numeric("body_acc_shifted", "velocity_acceleration", "stability",
              "若你第 $«k»$ 阶段的机身目标点沿坡面前移 $\\delta=«delta»$ mm（支撑相仍用五次混合函数），"
              "$t=«t»$ s 时机身中心的加速度 $\\ddot x_O$ 是多少（中心差分，ΣB，单位 mm/s²）？",
