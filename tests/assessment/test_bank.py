@@ -257,3 +257,17 @@ def test_two_input_what_ifs_equal_the_engine_run_of_the_changed_design():
                                    "L2_mm": 420 + p["dL"]}}
         assert reference_value(BY_ID["m_shank_section"], seed, doc, result) == pytest.approx(
             quadlab.simulate(changed)["summary"]["masses_kg"]["shank"], rel=1e-12)
+
+
+def test_a_harvest_of_twenty_attempts_rarely_repeats_an_attempts_parameters():
+    """Replaying keys needs the same parameters: 20 throw-away attempts on the same design repeat a
+    new attempt's parameters in at most 2 of 30 new attempts, for every numeric question."""
+    doc = DESIGNS["example2_completes"]
+
+    def params(q, s):
+        return tuple((p["name"], p["value"]) for p in present(q, s, doc)["parameters"])
+
+    for q in NUMERIC:
+        harvest = {params(q, s) for s in range(100, 120)}
+        repeats = sum(params(q, t) in harvest for t in range(30))
+        assert repeats <= 2, (q.id, repeats)
