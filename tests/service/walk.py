@@ -2,7 +2,7 @@
 from __future__ import annotations
 
 from conftest import example
-from quiz_reference import reference_answers
+from quiz_reference import answer
 from student import Student
 
 EX2 = "example2_centre_column"
@@ -17,12 +17,11 @@ def _letter(q: dict, right: bool) -> str:
 
 
 def answer_step(s: Student, step: int, wrong: int = 0) -> None:
-    """Answer the step's questions: all right (Example 2's independent references) but the last ``wrong``."""
-    refs = reference_answers()
+    """Answer the step's questions: all right (keys computed by hand from each view) but the last ``wrong``."""
     qs = [q for q in s.questions() if q["step_number"] == step and not q["submitted"]]
     for i, q in enumerate(qs):
         right = i < len(qs) - wrong
-        value = (refs[q["id"]] if right else refs[q["id"]] * 1.5 + 7.0) if q["kind"] == "numeric" else _letter(q, right)
+        value = (answer(q) if right else answer(q) * 1.5 + 7.0) if q["kind"] == "numeric" else _letter(q, right)
         r = s.answer(q["id"], value)
         assert r.status_code == 200, r.text
     s.ok(step)

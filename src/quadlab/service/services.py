@@ -367,16 +367,15 @@ def run_view(run: Run) -> dict[str, Any]:
 
 
 # --- questions ----------------------------------------------------------------------------------
-# The bank is called in exactly two places, ``_present`` and ``_reference`` (issue 6: the variants
-# branch changes these signatures to ``present(q, seed, design)`` and
-# ``reference_value(q, seed, design, result)``).
+# The bank is called in exactly two places, ``_present`` and ``_reference``: the prompt (with the
+# attempt's drawn parameters and givens) and the key, both from the design the question was issued on.
 
 def _present(q, attempt: Attempt, design: dict[str, Any]) -> dict[str, Any]:
-    return assessment.present(q, attempt.seed)
+    return assessment.present(q, attempt.seed, design)
 
 
 def _reference(q, attempt: Attempt, design: dict[str, Any], result: dict[str, Any]) -> float:
-    return assessment.reference_value(q, result)
+    return assessment.reference_value(q, attempt.seed, design, result)
 
 
 def _rel_tol(attempt: Attempt) -> float:

@@ -629,6 +629,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -646,6 +651,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -656,6 +666,12 @@ export interface components {
             prompt_zh: string;
             /** Quiz Points */
             quiz_points: number | null;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /** Recorded */
             recorded: boolean;
             /**
@@ -1105,6 +1121,25 @@ export interface components {
             /** Student Number */
             student_number: string;
         };
+        /** GivenView */
+        GivenView: {
+            /** Label En */
+            label_en: string;
+            /** Label Zh */
+            label_zh: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description a value of the student's own design or run, never the key
+             */
+            value: number;
+        };
         /** Gradebook */
         Gradebook: {
             /** Code */
@@ -1235,6 +1270,23 @@ export interface components {
             /** Latex */
             latex: string;
         };
+        /** ParameterView */
+        ParameterView: {
+            /** Name */
+            name: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description the printed value (a text for a stem choice such as x or z)
+             */
+            value: number | string;
+        };
         /** PasswordBody */
         PasswordBody: {
             /** Password */
@@ -1255,6 +1307,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -1272,6 +1329,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -1280,6 +1342,12 @@ export interface components {
             prompt_en: string;
             /** Prompt Zh */
             prompt_zh: string;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /**
              * Reference
              * @description only after submission, once released
