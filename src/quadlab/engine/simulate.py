@@ -20,20 +20,38 @@ NULLABLE_AT_LIFT_OFF = ("zmp_slope_mm", "margin_slope_plane_mm", "mu_required", 
                         "qp_contact_force_B_N", "unilateral_ok")
 
 
-def simulate(doc: Any) -> dict[str, Any]:
+ENGINES = ("compiled", "numpy")
+DEFAULT_ENGINE = "compiled"
+
+
+def simulate(doc: Any, engine: str = DEFAULT_ENGINE) -> dict[str, Any]:
     """Run one gait cycle for an input document (SPEC §2) and return the result document (SPEC §6).
 
     Never raises for bad input: an invalid document gives ``status = "invalid_input"`` with the
     ``errors`` of SPEC §2.12. Array-valued entries of ``timeseries`` are numpy arrays.
+    ``engine="numpy"`` runs the vectorised numpy pipeline (the oracle); ``"compiled"`` (the
+    default) runs the same pipeline as numba kernels (``engine/kernels.py``), equal to it to
+    round-off (``tests/engine/test_compiled.py``).
     """
     design = validate(doc)
     if isinstance(design, list):
         return invalid_input(design)
-    return run(design)
+    return run(design, engine)
 
 
-def run(design: Design) -> dict[str, Any]:
-    """Simulate a validated design (SPEC §4 pipeline, §5 extensions, §6 document)."""
+def run(design: Design, engine: str = DEFAULT_ENGINE) -> dict[str, Any]:
+    """Simulate a validated design (SPEC §4 pipeline, §5 extensions, §6 document) on one engine."""
+    if engine == "compiled":
+        from quadlab.engine.compiled import run_compiled
+
+        return run_compiled(design)
+    if engine != "numpy":
+        raise ValueError(f"engine must be one of {ENGINES}, got {engine!r}")
+    return run_numpy(design)
+
+
+def run_numpy(design: Design) -> dict[str, Any]:
+    """The numpy engine: whole-array passes, one per SPEC part (the oracle of the compiled one)."""
     d = design
     mp = mass_properties(d)
     k_f = dynamics.friction_ratio(d.mu, d.theta)
