@@ -154,9 +154,11 @@ def forward(O, alpha, beta, feet, n_kin, c, s, OQ_F, L1, L2, p_G_F, m_G, m1, m2)
     trig = np.empty((N1, 4, 4))
     fk_err = 0.0
     M = m_G + 4.0 * (m1 + m2)
+    s1 = np.empty(3)
+    s2 = np.empty(3)
     for j in range(N1):
-        s1 = np.zeros(3)
-        s2 = np.zeros(3)
+        for a_ in range(3):
+            s1[a_] = s2[a_] = 0.0
         for i in range(4):
             a = alpha[j, i]
             ab = a + beta[j, i]
@@ -192,37 +194,30 @@ def forward(O, alpha, beta, feet, n_kin, c, s, OQ_F, L1, L2, p_G_F, m_G, m1, m2)
 @njit(cache=True, error_model="numpy")
 def _margin(u, v, swing, px, py, used):
     """stability.support_margin of one sample: min over the used edges, NaN propagates."""
-    d = np.empty(8)
+    out = np.inf
     for e in range(6):
         a, b = EDGES[e, 0], EDGES[e, 1]
         ex, ey = u[b] - u[a], v[b] - v[a]
-        d[e] = (ex * (py - v[a]) - (px - u[a]) * ey) / math.hypot(ex, ey)
-    d[6], d[7] = -d[5], -d[4]
-    out = np.inf
-    for e in range(8):
-        if used[swing, e]:
-            if math.isnan(d[e]):
-                return np.nan
-            if d[e] < out:
-                out = d[e]
+        d = (ex * (py - v[a]) - (px - u[a]) * ey) / math.hypot(ex, ey)
+        for e2, d2 in ((e, d), (11 - e, -d)):  # edges 6, 7 reverse edges 5, 4
+            if e2 < 8 and used[swing, e2]:
+                if math.isnan(d2):
+                    return np.nan
+                if d2 < out:
+                    out = d2
     return out
 
 
 @njit(cache=True, error_model="numpy")
 def _barycentric(feet, j, i0, i1, i2, xc, yc, k_f, scale, f):
     """dynamics._barycentric on feet i0, i1, i2 at sample j, times ``scale``, into f[i*]."""
-    idx = (i0, i1, i2)
-    du = np.empty(3)
-    dy = np.empty(3)
-    for q in range(3):
-        i = idx[q]
-        du[q] = (feet[j, i, 0] - k_f * feet[j, i, 2]) - xc
-        dy[q] = feet[j, i, 1] - yc
-    cross = np.empty(3)
-    for q in range(3):
-        r = (q + 1) % 3
-        cross[q] = du[q] * dy[r] - dy[q] * du[r]
-    w0, w1, w2 = cross[1], cross[2], cross[0]
+    du0 = (feet[j, i0, 0] - k_f * feet[j, i0, 2]) - xc
+    du1 = (feet[j, i1, 0] - k_f * feet[j, i1, 2]) - xc
+    du2 = (feet[j, i2, 0] - k_f * feet[j, i2, 2]) - xc
+    dy0, dy1, dy2 = feet[j, i0, 1] - yc, feet[j, i1, 1] - yc, feet[j, i2, 1] - yc
+    w2 = du0 * dy1 - dy0 * du1  # cross(p, v_i, v_{i+1}); w_i = cross_{i+1}
+    w0 = du1 * dy2 - dy1 * du2
+    w1 = du2 * dy0 - dy2 * du0
     tot = w0 + w1 + w2
     f[i0] = w0 / tot * scale
     f[i1] = w1 / tot * scale
@@ -230,20 +225,20 @@ def _barycentric(feet, j, i0, i1, i2, xc, yc, k_f, scale, f):
 
 
 @njit(cache=True, error_model="numpy")
-def _vertical_forces(feet, j, s, xc, yc, k_f, scale, f):
-    """dynamics.contact_forces (vertical parts) at sample j: §4.23 (s ≥ 1) or §4.24 (s = 0)."""
+def _vertical_forces(feet, j, s, xc, yc, k_f, scale, f, u, y, nv):
+    """dynamics.contact_forces (vertical parts) at sample j: §4.23 (s ≥ 1) or §4.24 (s = 0).
+
+    u, y, nv : (4,) scratch arrays.
+    """
     for i in range(4):
         f[i] = 0.0
     if s > 0:
         _barycentric(feet, j, SUPPORT_LEGS[s, 0], SUPPORT_LEGS[s, 1], SUPPORT_LEGS[s, 2],
                      xc, yc, k_f, scale, f)
         return
-    u = np.empty(4)
-    y = np.empty(4)
     for i in range(4):
         u[i] = feet[j, i, 0] - k_f * feet[j, i, 2]
         y[i] = feet[j, i, 1]
-    nv = np.empty(4)
     for q in range(4):
         # det3 over the three legs other than q, with the sign (−1)^q
         i_, j_, k_ = (1, 2, 3) if q == 0 else ((0, 2, 3) if q == 1 else ((0, 1, 3) if q == 2 else (0, 1, 2)))
@@ -266,22 +261,23 @@ def _vertical_forces(feet, j, s, xc, yc, k_f, scale, f):
 
 
 @njit(cache=True, error_model="numpy")
-def _min_norm(feet, j, s, pc, F, out):
-    """extensions.min_norm_forces at sample j (support legs ≠ s) into out (4, 3)."""
-    w = np.empty(4)
+def _min_norm(feet, j, s, pc, F, out, w, r, d, rb):
+    """extensions.min_norm_forces at sample j (support legs ≠ s) into out (4, 3).
+
+    w (4,), r (4, 3), d (4, 3), rb (3,) : scratch arrays.
+    """
     m = 0.0
     for i in range(4):
         w[i] = 0.0 if i + 1 == s else 1.0
         m += w[i]
-    r = np.empty((4, 3))
-    rb = np.zeros(3)
+    for a in range(3):
+        rb[a] = 0.0
     for i in range(4):
         for a in range(3):
             r[i, a] = feet[j, i, a] - pc[a]
             rb[a] += w[i] * r[i, a]
     for a in range(3):
         rb[a] = rb[a] / m
-    d = np.empty((4, 3))
     sxx = syy = szz = sxy = sxz = syz = 0.0
     for i in range(4):
         for a in range(3):
@@ -417,6 +413,8 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
     fz = np.empty(4)
     F = np.empty(3)
     fm = np.empty((4, 3))
+    sc_u, sc_y, sc_n, sc_w, sc_rb = np.empty(4), np.empty(4), np.empty(4), np.empty(4), np.empty(3)
+    sc_r, sc_d = np.empty((4, 3)), np.empty((4, 3))
     k2 = m2 * L1 * L2
     M11c = m1 * L1 ** 2 / 3.0 + m2 * L1 ** 2
     M12c = m2 * L2 ** 2 / 3.0
@@ -432,7 +430,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         lift = ser[j, 16] != 0.0
         ddx, ddy, ddz = ser[j, 0], ser[j, 1], ser[j, 2]
         # textbook forces and torques (§4.22–§4.25)
-        _vertical_forces(feet, j, sw, p_c[j, 0], p_c[j, 1], k_f, scale, fz)
+        _vertical_forces(feet, j, sw, p_c[j, 0], p_c[j, 1], k_f, scale, fz, sc_u, sc_y, sc_n)
         hres = 0.0
         vneg = False
         for i in range(4):
@@ -496,7 +494,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         slip = e3_null or not (mu_req <= mu)
         mu_lat = np.nan if e3_null else abs(F[0] * 0.0 + F[1] * 1.0 + F[2] * 0.0) / Fn
         feasible = (not e3_null) and (mu_req <= mu) and (mu_lat <= mu) and inside
-        _min_norm(feet, j, sw, p_c[j], F, fm)
+        _min_norm(feet, j, sw, p_c[j], F, fm, sc_w, sc_r, sc_d, sc_rb)
         pyr_ok = True
         for i in range(4):
             if i + 1 != sw:
