@@ -124,26 +124,26 @@ def run_compiled(d: Design) -> dict[str, Any]:
     (n, j_exit, ser, f_B, f_F, tau, f_qp, tau_act, flags, stats, peaks, esum) = kernels.evaluate(
         p_c, feet, alpha, beta, trig, sch.n_su, sch.n_sw, SWING_OF_STAGE, dt, g, M_tot, m1, m2,
         L1, L2, k_f, mu, c, s, tan_t, c, s, _pyramid(theta, mu), EDGE_USED)
+    p_c_dd, p_z, sigma, lift, zmp_s, margin_s, mu_req, F_req, h_res = ser
     swing = sch.swing_leg[:n]
     js = np.flatnonzero(flags[:, 4])
     if js.size:  # E1's friction-cone QP where the min-norm forces break a pyramid (§5.1)
-        A_eq, b_eq = extensions.balance_equalities(feet[js], swing[js], p_c[js], ser[js, 12:15])
+        A_eq, b_eq = extensions.balance_equalities(feet[js], swing[js], p_c[js], F_req[js])
         f_sol, solved = extensions._solve_qps(A_eq, b_eq, extensions._active_legs(swing[js]),
                                               theta, mu, M_tot * g)
         kernels.after_qp(js, f_sol, solved, trig, swing, c, s, s, c, m1, m2, L1, L2, g,
-                         f_qp, tau_act, flags)
+                         f_qp, tau_act, flags, peaks[5])
     j_exit = None if j_exit < 0 else int(j_exit)
 
     summary = base["summary"]
     _stages_from_stats(summary, sch, stats, peaks, n, j_exit)
     fell = j_exit is not None
-    lift = ser[:, 16] != 0.0
     summary["fell"] = fell
     if fell:
         lo = bool(lift[j_exit])
         summary["first_exit"] = {**_where(sch, j_exit, dt), "reason": "lift_off" if lo else "zmp_outside",
-                                 "margin_mm": None if lo else float(ser[j_exit, 6]) * MM,
-                                 "zmp_mm": None if lo else (ser[j_exit, 3:6] * MM).tolist()}
+                                 "margin_mm": None if lo else float(sigma[j_exit]) * MM,
+                                 "zmp_mm": None if lo else (p_z[j_exit] * MM).tolist()}
     else:
         summary["first_exit"] = None
     summary["peak_abs_joint_torque_Nm"] = peaks[4].tolist()
@@ -153,45 +153,53 @@ def run_compiled(d: Design) -> dict[str, Any]:
         np.array([st["incircle_radius_mm"] for st in summary["stages"]]))
     summary["score"] = _score(summary["s_bar"], d)
 
+    # The series in output units: at stride 1 the kernels' arrays themselves, scaled in place
+    # (they are this document's own); otherwise the decimated rows, copied and scaled.
     rows = decimate(n, d.stride)
+    full = rows.shape[0] == n
 
-    def take(a: np.ndarray, scale: float = 1.0) -> np.ndarray:
-        out = kernels.take_rows(a.reshape(a.shape[0], -1), rows, scale)
-        return out.reshape((rows.shape[0],) + a.shape[1:])
+    def out(a: np.ndarray, scale: float = 1.0) -> np.ndarray:
+        if full:
+            a = a[:n]
+            if scale != 1.0:
+                a *= scale
+            return a
+        b = kernels.take_rows(a.reshape(a.shape[0], -1), rows, scale)
+        return b.reshape((rows.shape[0],) + a.shape[1:])
 
     ts = {key: value.copy() for key, value in _schedule_series(d.T_su, d.T_sw, d.dt, n, d.stride).items()}
     ts.update({
-        "body_center_mm": take(O, MM),
+        "body_center_mm": out(O, MM),
         "pitch_deg": np.full(rows.shape[0], np.degrees(d.theta)),
-        "hip_mm": take(Q, MM),
-        "knee_mm": take(K, MM),
-        "foot_mm": take(P, MM),
-        "alpha_deg": take(alpha, kernels.DEG),
-        "beta_deg": take(beta, kernels.DEG),
-        "com_mm": take(p_c, MM),
+        "hip_mm": out(Q, MM),
+        "knee_mm": out(K, MM),
+        "foot_mm": out(P, MM),
+        "alpha_deg": out(alpha, kernels.DEG),
+        "beta_deg": out(beta, kernels.DEG),
+        "com_mm": out(p_c, MM),
     })
     null = lift[rows]
-    ts["com_acc_mm_s2"] = take(ser[:, 0:3], MM)
-    ts["zmp_mm"] = nullable(take(ser[:, 3:6], MM), null)
-    ts["margin_mm"] = nullable(take(ser[:, 6:7], MM)[:, 0], null)
-    ts["joint_torque_Nm"] = take(tau)
-    ts["contact_force_B_N"] = take(f_B)
-    ts["contact_force_F_N"] = take(f_F)
+    ts["com_acc_mm_s2"] = out(p_c_dd, MM)
+    ts["zmp_mm"] = nullable(out(p_z, MM), null)
+    ts["margin_mm"] = nullable(out(sigma, MM), null)
+    ts["joint_torque_Nm"] = out(tau)
+    ts["contact_force_B_N"] = out(f_B)
+    ts["contact_force_F_N"] = out(f_F)
     ext_ts = {
-        "zmp_slope_mm": take(ser[:, 7:10], 1e3),
-        "margin_slope_plane_mm": take(ser[:, 10:11], 1e3)[:, 0],
-        "mu_required": take(ser[:, 11:12])[:, 0],
+        "zmp_slope_mm": out(zmp_s, 1e3),
+        "margin_slope_plane_mm": out(margin_s, 1e3),
+        "mu_required": out(mu_req),
         "slip": flags[rows, 0],
         "qp_feasible": flags[rows, 1],
-        "qp_contact_force_B_N": take(f_qp),
+        "qp_contact_force_B_N": out(f_qp),
         "unilateral_ok": flags[rows, 2],
-        "actuator_torque_Nm": take(tau_act),
+        "actuator_torque_Nm": out(tau_act),
         "vertical_force_negative": flags[rows, 3],
-        "horizontal_force_residual_N": take(ser[:, 15:16])[:, 0],
+        "horizontal_force_residual_N": out(h_res),
     }
     ext_ts = {key: _null_rows(value, null) if key in NULLABLE_AT_LIFT_OFF else value
               for key, value in ext_ts.items()}
-    peak = kernels.peak_abs(tau_act)
+    peak = np.where(np.isneginf(peaks[5]), np.nan, peaks[5])
     has = ~np.isnan(peak)
     ext_summary = {
         "slip_any": bool(esum[0]),
@@ -238,5 +246,5 @@ def warm_up() -> float:
     z = np.zeros((1, 4, 4))
     kernels.after_qp(np.zeros(0, dtype=np.int64), np.zeros((0, 4, 3)), np.zeros(0, dtype=bool), z,
                      np.zeros(1, dtype=np.int64), 1.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0,
-                     np.zeros((1, 4, 3)), np.zeros((1, 4, 2)), np.zeros((1, 5), dtype=bool))
+                     np.zeros((1, 4, 3)), np.zeros((1, 4, 2)), np.zeros((1, 5), dtype=bool), np.zeros((4, 2)))
     return time.perf_counter() - t0

@@ -193,18 +193,27 @@ def forward(O, alpha, beta, feet, n_kin, c, s, OQ_F, L1, L2, p_G_F, m_G, m1, m2)
 
 @njit(cache=True, error_model="numpy")
 def _margin(u, v, swing, px, py, used):
-    """stability.support_margin of one sample: min over the used edges, NaN propagates."""
+    """stability.support_margin of one sample: min over the used edges, NaN propagates.
+
+    Edges 6 and 7 are edges 5 and 4 reversed (d → −d); an edge no polygon of this swing leg uses
+    is not computed.
+    """
     out = np.inf
     for e in range(6):
+        rev = 11 - e
+        fwd_used = used[swing, e]
+        rev_used = rev < 8 and used[swing, rev]
+        if not (fwd_used or rev_used):
+            continue
         a, b = EDGES[e, 0], EDGES[e, 1]
         ex, ey = u[b] - u[a], v[b] - v[a]
         d = (ex * (py - v[a]) - (px - u[a]) * ey) / math.hypot(ex, ey)
-        for e2, d2 in ((e, d), (11 - e, -d)):  # edges 6, 7 reverse edges 5, 4
-            if e2 < 8 and used[swing, e2]:
-                if math.isnan(d2):
-                    return np.nan
-                if d2 < out:
-                    out = d2
+        if math.isnan(d):
+            return np.nan
+        if fwd_used and d < out:
+            out = d
+        if rev_used and -d < out:
+            out = -d
     return out
 
 
@@ -353,19 +362,23 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
     Returns
     -------
     n : int, samples evaluated (j_exit + 1, or N1);  j_exit : int (−1 if none)
-    ser : (n, 17) float — p_c_dd (3), p_z (3), σ, zmp_slope (3), σ_slope, μ_req, F_req (3),
-          horizontal residual, lift-off as 0/1
+    ser : tuple of (n, ...) arrays — p_c_dd (n, 3) [m/s²], p_z (n, 3) [m], σ (n,) [m], lift-off
+          (n,) bool, E3 ZMP (n, 3) [m], E3 σ (n,) [m], μ_req (n,), F_req (n, 3) [N],
+          horizontal residual (n,) [N]
     f_B, f_F : (n, 4, 3) [N];  tau : (n, 4, 2) [N·m];  f_qp : (n, 4, 3) [N];  tau_act : (n, 4, 2)
     flags : (n, 5) bool — slip, qp_feasible, unilateral_ok, vertical_force_negative, need_qp
     stats : (8, 3) — per phase (stage k, support/swing) Σσ, count, min finite σ (inf if none)
-    peaks : (5, 4, 2) — max |τ| per stage 1..4 (rows 0..3) and over all (row 4), NaN propagates
+    peaks : (6, 4, 2) — max |τ| per stage 1..4 (rows 0..3) and over all (row 4), NaN propagates;
+            row 5: E4 max |τ_act| over the non-NaN samples not flagged for the QP (−inf if none)
     esum : (6,) — slip_any, first slip j (−1), μ_req max (NaN), min σ_slope mm (NaN),
           any σ_slope mm ≤ 0, any vertical force negative
     """
     n_st = n_su + n_sw
     N1 = p_c.shape[0]
     N = N1 - 1
-    ser = np.empty((N1, 17))
+    acc, p_z, zs, F_req = np.empty((N1, 3)), np.empty((N1, 3)), np.empty((N1, 3)), np.empty((N1, 3))
+    sigma, ms, mu_r, hr = np.empty(N1), np.empty(N1), np.empty(N1), np.empty(N1)
+    lifts = np.zeros(N1, dtype=np.bool_)
     # pass 1 — ZMP, σ and the first exit (§4.15–§4.21)
     j_exit = -1
     u = np.empty(4)
@@ -373,17 +386,17 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
     for j in range(N1):
         jm, jp = max(j - 1, 0), min(j + 1, N)
         for a in range(3):
-            ser[j, a] = (p_c[jp, a] - 2.0 * p_c[j, a] + p_c[jm, a]) / (dt * dt)
-        den = ser[j, 2] + g
+            acc[j, a] = (p_c[jp, a] - 2.0 * p_c[j, a] + p_c[jm, a]) / (dt * dt)
+        den = acc[j, 2] + g
         lift = den <= 0.0
         if lift:
-            ser[j, 3] = ser[j, 4] = ser[j, 5] = np.nan
+            p_z[j, 0] = p_z[j, 1] = p_z[j, 2] = np.nan
         else:
             ratio = p_c[j, 2] / den
-            ser[j, 3] = p_c[j, 0] - ratio * ser[j, 0]
-            ser[j, 4] = p_c[j, 1] - ratio * ser[j, 1]
-            ser[j, 5] = 0.0
-        ser[j, 16] = 1.0 if lift else 0.0
+            p_z[j, 0] = p_c[j, 0] - ratio * acc[j, 0]
+            p_z[j, 1] = p_c[j, 1] - ratio * acc[j, 1]
+            p_z[j, 2] = 0.0
+        lifts[j] = lift
         sw = 0
         if j > 0:
             k = (j + n_st - 1) // n_st - 1
@@ -392,8 +405,8 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         for i in range(4):
             u[i] = feet[j, i, 0]
             v[i] = feet[j, i, 1]
-        sig = _margin(u, v, sw, ser[j, 3], ser[j, 4], used)
-        ser[j, 6] = sig
+        sig = _margin(u, v, sw, p_z[j, 0], p_z[j, 1], used)
+        sigma[j] = sig
         if lift or not (sig > 0.0):
             j_exit = j
             break
@@ -408,7 +421,10 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
     stats = np.zeros((8, 3))
     for p in range(8):
         stats[p, 2] = np.inf
-    peaks = np.zeros((5, 4, 2))
+    peaks = np.zeros((6, 4, 2))
+    for i in range(4):
+        for a in range(2):
+            peaks[5, i, a] = -np.inf
     esum = np.array([0.0, -1.0, np.nan, np.nan, 0.0, 0.0])
     fz = np.empty(4)
     F = np.empty(3)
@@ -427,8 +443,8 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
             if j - k * n_st > n_su:
                 sw = swing_of_stage[k]
         jm, jp = max(j - 1, 0), min(j + 1, N)
-        lift = ser[j, 16] != 0.0
-        ddx, ddy, ddz = ser[j, 0], ser[j, 1], ser[j, 2]
+        lift = lifts[j]
+        ddx, ddy, ddz = acc[j, 0], acc[j, 1], acc[j, 2]
         # textbook forces and torques (§4.22–§4.25)
         _vertical_forces(feet, j, sw, p_c[j, 0], p_c[j, 1], k_f, scale, fz, sc_u, sc_y, sc_n)
         hres = 0.0
@@ -461,7 +477,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
                 t2 = -kx * fx + kz * fzF
                 t1 = -(L1 * ca + kx) * fx + (L1 * sa + kz) * fzF
             tau[j, i, 0], tau[j, i, 1] = t1, t2
-        ser[j, 15] = hres
+        hr[j] = hres
         flags[j, 3] = vneg
         if vneg:
             esum[5] = 1.0
@@ -470,27 +486,27 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         den = d2 - ddx * tan_t
         e3_null = lift or not (den > 0.0)
         if e3_null:
-            ser[j, 7] = ser[j, 8] = ser[j, 9] = ser[j, 10] = np.nan
+            zs[j, 0] = zs[j, 1] = zs[j, 2] = ms[j] = np.nan
         else:
             lam = (p_c[j, 2] - p_c[j, 0] * tan_t) / den
             zx = p_c[j, 0] - lam * ddx
             zy = p_c[j, 1] - lam * ddy
             zz = p_c[j, 2] - lam * d2
-            ser[j, 7], ser[j, 8], ser[j, 9] = zx, zy, zz
+            zs[j, 0], zs[j, 1], zs[j, 2] = zx, zy, zz
             for i in range(4):
                 u[i] = feet[j, i, 0] * ct + feet[j, i, 2] * st
                 v[i] = feet[j, i, 1]
-            ser[j, 10] = _margin(u, v, sw, zx * ct + zz * st, zy, used)
-        inside = (not e3_null) and ser[j, 10] > 0.0
+            ms[j] = _margin(u, v, sw, zx * ct + zz * st, zy, used)
+        inside = (not e3_null) and ms[j] > 0.0
         # E1 — slip test, min-norm forces, QP flag (§5.1)
         F[0], F[1], F[2] = M_tot * ddx, M_tot * ddy, M_tot * d2
-        ser[j, 12], ser[j, 13], ser[j, 14] = F[0], F[1], F[2]
+        F_req[j, 0], F_req[j, 1], F_req[j, 2] = F[0], F[1], F[2]
         Ft = F[0] * ct + F[1] * 0.0 + F[2] * st
         Fn = F[0] * -st + F[1] * 0.0 + F[2] * ct
         mu_req = abs(Ft) / Fn if Fn > 0.0 else np.nan
         if e3_null:
             mu_req = np.nan
-        ser[j, 11] = mu_req
+        mu_r[j] = mu_req
         slip = e3_null or not (mu_req <= mu)
         mu_lat = np.nan if e3_null else abs(F[0] * 0.0 + F[1] * 1.0 + F[2] * 0.0) / Fn
         feasible = (not e3_null) and (mu_req <= mu) and (mu_lat <= mu) and inside
@@ -510,7 +526,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         flags[j, 0] = slip and not lift
         flags[j, 1] = feasible and not lift
         flags[j, 2] = (feasible or uni) and not lift
-        flags[j, 4] = feasible and not pyr_ok
+        flags[j, 4] = need_qp = feasible and not pyr_ok
         # E2 / E4 — actuator torques with the min-norm forces (§5.2, §5.4)
         for i in range(4):
             sa, ca, sab, cab = trig[j, i, 0], trig[j, i, 1], trig[j, i, 2], trig[j, i, 3]
@@ -525,21 +541,26 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
                 _support_e4(trig, j, i, fm[i], c, -s, G1p, G2p, L1, L2, tau_act)
             for a in range(3):
                 f_qp[j, i, a] = np.nan if lift else (0.0 if i + 1 == sw else fm[i, a])
+            if not need_qp:
+                for a in range(2):
+                    t = abs(tau_act[j, i, a])
+                    if t > peaks[5, i, a]:
+                        peaks[5, i, a] = t
         # summaries (§4.18, §6.2, §6.4)
         if not lift:
             if slip and esum[1] < 0.0:
                 esum[0], esum[1] = 1.0, j
             if not math.isnan(mu_req) and not (mu_req <= esum[2]):
                 esum[2] = mu_req
-            ms = ser[j, 10] * 1e3
-            if not math.isnan(ms):
-                if not (ms >= esum[3]):
-                    esum[3] = ms
-                if ms <= 0.0:
+            mm = ms[j] * 1e3
+            if not math.isnan(mm):
+                if not (mm >= esum[3]):
+                    esum[3] = mm
+                if mm <= 0.0:
                     esum[4] = 1.0
         if stage > 0:
             p = 2 * (stage - 1) + (1 if sw > 0 else 0)
-            sig = ser[j, 6]
+            sig = sigma[j]
             stats[p, 0] += sig
             stats[p, 1] += 1.0
             if math.isfinite(sig) and sig < stats[p, 2]:
@@ -554,15 +575,18 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
                         peaks[row, i, a] = np.nan
                     elif t > peaks[row, i, a]:
                         peaks[row, i, a] = t
-    return n, j_exit, ser[:n], f_B, f_F, tau, f_qp, tau_act, flags, stats, peaks, esum
+    ser = (acc[:n], p_z[:n], sigma[:n], lifts[:n], zs[:n], ms[:n], mu_r[:n], F_req[:n], hr[:n])
+    return n, j_exit, ser, f_B, f_F, tau, f_qp, tau_act, flags, stats, peaks, esum
 
 
 @njit(cache=True, error_model="numpy")
-def after_qp(js, f_new, solved, trig, swing, c, s, st, ct, m1, m2, L1, L2, g, f_qp, tau_act, flags):
+def after_qp(js, f_new, solved, trig, swing, c, s, st, ct, m1, m2, L1, L2, g, f_qp, tau_act, flags,
+             peak):
     """Write the QP optima of the samples js (those ``solved``) and redo their E1/E4 entries.
 
     A sample that failed keeps the min-norm forces and becomes infeasible (extensions.extensions).
-    f_new : (K, 4, 3) [N]; swing : (n,) int; arrays updated in place.
+    f_new : (K, 4, 3) [N]; swing : (n,) int; peak : (4, 2), the E4 peak of the other samples,
+    which gets these samples' torques folded in. Arrays updated in place.
     """
     for q in range(js.shape[0]):
         j = js[q]
@@ -582,24 +606,11 @@ def after_qp(js, f_new, solved, trig, swing, c, s, st, ct, m1, m2, L1, L2, g, f_
                 sa, ca, sab, cab = trig[j, i, 0], trig[j, i, 1], trig[j, i, 2], trig[j, i, 3]
                 G1p, G2p = _gravity(sa * c - ca * s, sab * c - cab * s, m1, m2, L1, L2, g)
                 _support_e4(trig, j, i, f_qp[j, i], c, -s, G1p, G2p, L1, L2, tau_act)
-        flags[j, 2] = flags[j, 1] or uni
-
-
-@njit(cache=True, error_model="numpy")
-def peak_abs(tau_act):
-    """Max |τ| per (leg, joint) over the non-NaN samples, NaN where there is none; (4, 2)."""
-    out = np.full((4, 2), -np.inf)
-    for j in range(tau_act.shape[0]):
-        for i in range(4):
             for a in range(2):
                 t = abs(tau_act[j, i, a])
-                if t > out[i, a]:
-                    out[i, a] = t
-    for i in range(4):
-        for a in range(2):
-            if out[i, a] == -np.inf:
-                out[i, a] = np.nan
-    return out
+                if t > peak[i, a]:
+                    peak[i, a] = t
+        flags[j, 2] = flags[j, 1] or uni
 
 
 @njit(cache=True, error_model="numpy")
