@@ -1,4 +1,4 @@
-"""Engine benchmark (issue #2): ``quadlab.simulate`` on SPEC §7.2 example 2 against two baselines.
+"""Engine benchmark (issues #2, #10): ``quadlab.simulate`` on SPEC §7.2 example 2 against baselines.
 
 Usage::
 
@@ -6,7 +6,12 @@ Usage::
 
 Measures, in one process:
 
-* ``quadlab.simulate`` (the whole SPEC §6 document) at dt = 0.01 s and 0.001 s, median of ``--runs``;
+* ``quadlab.simulate`` (the whole SPEC §6 document) at dt = 0.01 s and 0.001 s, median of ``--runs``,
+  on the default (compiled, numba) engine and on the numpy engine (``engine="numpy"``, the oracle);
+* validation alone (``quadlab.engine.inputs.validate``) of the dt = 0.01 s document;
+* the first call after a start: a fresh child process imports quadlab and runs ``simulate`` once,
+  with the numba cache warm (the package's own) and cold (``NUMBA_CACHE_DIR`` set to an empty
+  directory, so every kernel compiles);
 * baseline (a): a per-sample Python loop over a floating-base Pinocchio model
   (``pinocchio.centerOfMass`` + ``pinocchio.rnea`` for every sample; q, v, a taken from the
   simulate output, built before the clock starts, so the baseline is timed at its fastest);
@@ -15,7 +20,9 @@ Measures, in one process:
 * peak memory of ``simulate`` at dt = 0.001 s with ``timeseries_stride`` 10, in a fresh child
   process (ru_maxrss growth and tracemalloc peak).
 
-Targets (issue #2): ≥ 10× the Pinocchio loop and ≥ 100× the plain loop at dt = 0.01 s; < 300 MB.
+Targets (issues #2, #10): at dt = 0.01 s ≥ 10× the Pinocchio loop (the stretch; at least 3×) and
+≥ 100× the plain loop; validation ≤ 0.1 ms; the first call after a start ≤ 2 s with a warm cache;
+< 300 MB.
 Prints the figures; never asserts a time. With ``--profile`` (or when a target is missed) it
 prints the cProfile hot spots of ``simulate`` at dt = 0.01 s.
 """
@@ -71,6 +78,30 @@ def median_time(fn, runs: int) -> tuple[float, float]:
         wall.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
     return statistics.median(wall), statistics.median(cpu)
+
+
+FIRST_CALL_CHILD = r"""
+import json, sys, time
+t0 = time.perf_counter()
+sys.path.insert(0, {src!r})
+import quadlab
+t1 = time.perf_counter()
+out = quadlab.simulate(json.loads({doc!r}))
+t2 = time.perf_counter()
+print(json.dumps({{"status": out["status"], "import_s": t1 - t0, "first_simulate_s": t2 - t1}}))
+"""
+
+
+def first_call(doc: dict, cache_dir: str | None) -> dict:
+    """Import + first simulate in a fresh process; ``cache_dir`` (empty) forces a cold numba cache."""
+    import os
+
+    env = dict(os.environ)
+    if cache_dir is not None:
+        env["NUMBA_CACHE_DIR"] = cache_dir
+    src = FIRST_CALL_CHILD.format(src=str(ROOT / "src"), doc=json.dumps(doc))
+    res = subprocess.run([sys.executable, "-c", src], capture_output=True, text=True, check=True, env=env)
+    return json.loads(res.stdout.strip().splitlines()[-1])
 
 
 def pinocchio_baseline(doc: dict, out: dict):
@@ -147,11 +178,36 @@ def main(argv: list[str] | None = None) -> int:
     res: dict = {"python": platform.python_version(), "numpy": np.__version__,
                  "machine": platform.machine(), "runs": runs}
     print(f"quadlab benchmark — SPEC §7.2 example 2 (python {res['python']}, numpy {res['numpy']})")
+    import os
+
+    res["loadavg_start"] = os.getloadavg()
+    print(f"  load average at the start {res['loadavg_start']} on {os.cpu_count()} cores (a shared machine "
+          "makes the wall clock noisy; the ratios are measured in this one process)")
 
     # first, while this process is small: Linux keeps ru_maxrss across fork + exec, so a child
     # started later would inherit this process's peak
     mem = memory_probe(base)
     res["memory"] = mem
+
+    # the first call after a start, before anything else here has warmed this process's caches
+    import tempfile
+
+    d01 = with_dt(base, 0.01)
+    first_call(d01, None)  # make sure the package cache is populated (compiles if it was not)
+    res["first_call_warm"] = first_call(d01, None)
+    with tempfile.TemporaryDirectory() as cold:
+        res["first_call_cold"] = first_call(d01, cold)
+    for kind in ("warm", "cold"):
+        fc = res[f"first_call_{kind}"]
+        print(f"  first call after a start, {kind} numba cache: import {fc['import_s']:.2f} s + "
+              f"first simulate {fc['first_simulate_s']:.2f} s")
+
+    from quadlab.engine.inputs import validate
+
+    validate(d01)
+    med, cpu = median_time(lambda: validate(d01), max(runs, 200))
+    res["validate"], res["validate_cpu"] = med, cpu
+    print(f"  validate        dt=0.01   median {med * 1e3:9.3f} ms  cpu {cpu * 1e3:9.3f} ms")
 
     docs = {}
     for dt in (0.01, 0.001):
@@ -162,7 +218,14 @@ def main(argv: list[str] | None = None) -> int:
         med, cpu = median_time(lambda d=d: quadlab.simulate(copy.deepcopy(d)), runs)
         res[f"simulate_{dt}"], res[f"simulate_{dt}_cpu"] = med, cpu
         print(f"  simulate        dt={dt:<6} N_s={len(out['timeseries']['t_s']):>6}  "
-              f"median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  ({runs} runs)")
+              f"median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms  ({runs} runs, compiled engine)")
+        quadlab.simulate(copy.deepcopy(d), engine="numpy")
+        n_np = runs if dt == 0.01 else max(3, runs // 4)
+        med, cpu = median_time(lambda d=d: quadlab.simulate(copy.deepcopy(d), engine="numpy"), n_np)
+        res[f"simulate_numpy_{dt}"], res[f"simulate_numpy_{dt}_cpu"] = med, cpu
+        print(f"  simulate numpy  dt={dt:<6}               median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms"
+              f"  ({n_np} runs)   ratio {med / res[f'simulate_{dt}']:7.1f}x "
+              f"(cpu {cpu / res[f'simulate_{dt}_cpu']:7.1f}x)")
 
     for dt in (0.01, 0.001):
         if args.quick and dt == 0.001:
@@ -204,13 +267,20 @@ def main(argv: list[str] | None = None) -> int:
           f"process ru_maxrss {mem['ru_maxrss_after_MB']:.1f} MB (before the run "
           f"{mem['ru_maxrss_before_MB']:.1f} MB), N_s written {mem['n_samples']}")
 
+    res["loadavg_end"] = os.getloadavg()
+    print(f"  load average at the end {res['loadavg_end']}")
     targets = []
     if "pinocchio_0.01" in res:
-        targets.append(("≥ 10x the Pinocchio loop at dt=0.01 (cpu time)",
+        targets.append(("≥ 10x the Pinocchio loop at dt=0.01 (cpu time; the stretch)",
                          res["pinocchio_0.01_cpu"] / res["simulate_0.01_cpu"] >= 10))
+        targets.append(("≥ 3x the Pinocchio loop at dt=0.01 (cpu time)",
+                         res["pinocchio_0.01_cpu"] / res["simulate_0.01_cpu"] >= 3))
     targets.append(("≥ 100x the plain loop at dt=0.01 (cpu time)",
                     res["plain_0.01_cpu"] / res["simulate_0.01_cpu"] >= 100))
     targets.append(("< 300 MB at dt=0.001, stride 10", mem["ru_maxrss_after_MB"] < 300))
+    targets.append(("validation ≤ 0.1 ms (cpu time)", res["validate_cpu"] <= 1e-4))
+    targets.append(("first call after a start ≤ 2 s with a warm cache (import + simulate)",
+                    res["first_call_warm"]["import_s"] + res["first_call_warm"]["first_simulate_s"] <= 2.0))
     res["targets"] = {name: ok for name, ok in targets}
     print("targets:")
     for name, ok in targets:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import os
 from pathlib import Path
 
+from quadlab.engine.compiled import warm_up
 from quadlab.service import db
 from quadlab.service.app import create_app, resolve_database_url
 
@@ -22,6 +23,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, database_url: str | None = 
 
     url = resolve_database_url(database_url)
     db.upgrade(url)  # once, before any worker starts
+    warm_up()  # load the compiled engine's kernels (and fill their disk cache for the workers)
     if workers == 1:
         uvicorn.run(create_app(url, static_dir=static_dir, migrate=False), host=host, port=port,
                     log_level="info")
@@ -36,4 +38,5 @@ def serve(host: str = "127.0.0.1", port: int = 8000, database_url: str | None = 
 def app_from_environment():
     """The app of one worker process of :func:`serve` (database already migrated)."""
     static = os.environ.get(_ENV_STATIC)
+    warm_up()
     return create_app(os.environ[_ENV_URL], static_dir=Path(static) if static else None, migrate=False)
