@@ -231,14 +231,39 @@ def _stages_from_stats(summary: dict, sch: gait.Schedule, stats: np.ndarray, pea
             stage["peak_abs_joint_torque_Nm"] = peaks[k - 1].tolist()
 
 
-def warm_up() -> float:
+def tune_allocator() -> bool:
+    """Keep freed blocks up to 32 MB in the heap (glibc ``mallopt``); True if applied.
+
+    A document is ~7.5 MB of fresh arrays; by default glibc maps every block above 128 kB anew and
+    the first touch of each page is a page fault (~40 % of a dt = 0.01 s run on this machine).
+    With the thresholds raised the memory of the previous run is reused. Process-wide, so it is
+    the server's choice (:func:`warm_up` applies it), not an import side effect; the resident
+    size stays higher by up to the trim threshold (64 MB).
+    """
+    import ctypes
+    import ctypes.util
+
+    try:
+        libc = ctypes.CDLL(ctypes.util.find_library("c") or "libc.so.6")
+        mallopt = libc.mallopt
+    except (OSError, AttributeError):  # not glibc
+        return False
+    M_TRIM_THRESHOLD, M_TOP_PAD, M_MMAP_THRESHOLD = -1, -2, -3
+    return bool(mallopt(M_MMAP_THRESHOLD, 32 << 20) and mallopt(M_TRIM_THRESHOLD, 64 << 20)
+                and mallopt(M_TOP_PAD, 16 << 20))
+
+
+def warm_up(tune_malloc: bool = True) -> float:
     """Load (or compile) every kernel by one small run, QP path included; returns seconds taken.
 
     With the on-disk cache warm this is the first call's cost after a start (numba loads the
-    machine code); with a cold cache it compiles (see docs/implementation-notes.md).
+    machine code); with a cold cache it compiles (see docs/implementation-notes.md). With
+    ``tune_malloc`` it also applies :func:`tune_allocator` (the server's setting).
     """
     from quadlab.engine.inputs import example_input, validate
 
+    if tune_malloc:
+        tune_allocator()
     t0 = time.perf_counter()
     doc = example_input(2)
     doc["dt_s"] = 0.1

@@ -21,11 +21,11 @@ import numpy as np
 from numba import njit
 
 # SPEC §4.17 — directed edges (0-based legs) of every support polygon; the last two reverse 4, 5.
-EDGES = np.array([[0, 1], [1, 3], [3, 2], [2, 0], [0, 3], [1, 2], [2, 1], [3, 0]], dtype=np.int64)
+# Tuples, not arrays: numba freezes a tuple into the code, a global array is unpickled per call.
+EDGES = ((0, 1), (1, 3), (3, 2), (2, 0), (0, 3), (1, 2), (2, 1), (3, 0))
 # SPEC §3.4 support triangle (polygon order) of swing leg s = 1..4 (row 0 unused).
-SUPPORT_LEGS = np.array([[0, 1, 2], [1, 3, 2], [0, 3, 2], [0, 1, 3], [0, 1, 2]], dtype=np.int64)
-LAMBDA = np.array([[2.0, -1.0, 0.0, -1.0], [-1.0, 2.0, -1.0, 0.0],
-                   [0.0, -1.0, 2.0, -1.0], [-1.0, 0.0, -1.0, 2.0]])
+SUPPORT_LEGS = ((0, 1, 2), (1, 3, 2), (0, 3, 2), (0, 1, 3), (0, 1, 2))
+LAMBDA = ((2.0, -1.0, 0.0, -1.0), (-1.0, 2.0, -1.0, 0.0), (0.0, -1.0, 2.0, -1.0), (-1.0, 0.0, -1.0, 2.0))
 REASON_FAR, REASON_NEAR, REASON_CROSSED = 0, 1, 2
 DEG = 180.0 / math.pi  # what np.degrees multiplies by
 
@@ -192,11 +192,12 @@ def forward(O, alpha, beta, feet, n_kin, c, s, OQ_F, L1, L2, p_G_F, m_G, m1, m2)
 
 
 @njit(cache=True, error_model="numpy")
-def _margin(u, v, swing, px, py, used):
+def _margin(u, v, swing, px, py, used, lens):
     """stability.support_margin of one sample: min over the used edges, NaN propagates.
 
     Edges 6 and 7 are edges 5 and 4 reversed (d → −d); an edge no polygon of this swing leg uses
-    is not computed.
+    is not computed. lens (6, 3) caches (e_x, e_y, hypot) per edge: the support feet stand still
+    through a phase, so the edge lengths are computed once per phase.
     """
     out = np.inf
     for e in range(6):
@@ -205,9 +206,11 @@ def _margin(u, v, swing, px, py, used):
         rev_used = rev < 8 and used[swing, rev]
         if not (fwd_used or rev_used):
             continue
-        a, b = EDGES[e, 0], EDGES[e, 1]
+        a, b = EDGES[e]
         ex, ey = u[b] - u[a], v[b] - v[a]
-        d = (ex * (py - v[a]) - (px - u[a]) * ey) / math.hypot(ex, ey)
+        if ex != lens[e, 0] or ey != lens[e, 1]:
+            lens[e, 0], lens[e, 1], lens[e, 2] = ex, ey, math.hypot(ex, ey)
+        d = (ex * (py - v[a]) - (px - u[a]) * ey) / lens[e, 2]
         if math.isnan(d):
             return np.nan
         if fwd_used and d < out:
@@ -242,8 +245,8 @@ def _vertical_forces(feet, j, s, xc, yc, k_f, scale, f, u, y, nv):
     for i in range(4):
         f[i] = 0.0
     if s > 0:
-        _barycentric(feet, j, SUPPORT_LEGS[s, 0], SUPPORT_LEGS[s, 1], SUPPORT_LEGS[s, 2],
-                     xc, yc, k_f, scale, f)
+        i0, i1, i2 = SUPPORT_LEGS[s]
+        _barycentric(feet, j, i0, i1, i2, xc, yc, k_f, scale, f)
         return
     for i in range(4):
         u[i] = feet[j, i, 0] - k_f * feet[j, i, 2]
@@ -261,7 +264,7 @@ def _vertical_forces(feet, j, s, xc, yc, k_f, scale, f, u, y, nv):
     for q in range(4):
         ln = 0.0
         for r in range(4):
-            ln += nv[r] * LAMBDA[r, q]
+            ln += nv[r] * LAMBDA[r][q]
         num += ln * f[q]
         den += ln * nv[q]
     zeta = -num / den
@@ -379,6 +382,8 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
     acc, p_z, zs, F_req = np.empty((N1, 3)), np.empty((N1, 3)), np.empty((N1, 3)), np.empty((N1, 3))
     sigma, ms, mu_r, hr = np.empty(N1), np.empty(N1), np.empty(N1), np.empty(N1)
     lifts = np.zeros(N1, dtype=np.bool_)
+    lens = np.full((6, 3), np.nan)  # edge-length caches of the textbook and the E3 margins
+    lens3 = np.full((6, 3), np.nan)
     # pass 1 — ZMP, σ and the first exit (§4.15–§4.21)
     j_exit = -1
     u = np.empty(4)
@@ -405,7 +410,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
         for i in range(4):
             u[i] = feet[j, i, 0]
             v[i] = feet[j, i, 1]
-        sig = _margin(u, v, sw, p_z[j, 0], p_z[j, 1], used)
+        sig = _margin(u, v, sw, p_z[j, 0], p_z[j, 1], used, lens)
         sigma[j] = sig
         if lift or not (sig > 0.0):
             j_exit = j
@@ -496,7 +501,7 @@ def evaluate(p_c, feet, alpha, beta, trig, n_su, n_sw, swing_of_stage, dt, g, M_
             for i in range(4):
                 u[i] = feet[j, i, 0] * ct + feet[j, i, 2] * st
                 v[i] = feet[j, i, 1]
-            ms[j] = _margin(u, v, sw, zx * ct + zz * st, zy, used)
+            ms[j] = _margin(u, v, sw, zx * ct + zz * st, zy, used, lens3)
         inside = (not e3_null) and ms[j] > 0.0
         # E1 — slip test, min-norm forces, QP flag (§5.1)
         F[0], F[1], F[2] = M_tot * ddx, M_tot * ddy, M_tot * d2
