@@ -209,6 +209,18 @@ def main(argv: list[str] | None = None) -> int:
     res["validate"], res["validate_cpu"] = med, cpu
     print(f"  validate        dt=0.01   median {med * 1e3:9.3f} ms  cpu {cpu * 1e3:9.3f} ms")
 
+    # as a library call in a default process, then with the allocator set as `quadlab serve` sets it
+    # (compiled.tune_allocator: freed blocks stay in the heap, no page fault per fresh array);
+    # everything below, the baselines included, runs with that setting
+    from quadlab.engine import compiled
+
+    quadlab.simulate(copy.deepcopy(d01))
+    med, cpu = median_time(lambda: quadlab.simulate(copy.deepcopy(d01)), runs)
+    res["simulate_default_malloc_0.01"], res["simulate_default_malloc_0.01_cpu"] = med, cpu
+    print(f"  simulate        dt=0.01   default glibc malloc    median {med * 1e3:9.2f} ms  cpu {cpu * 1e3:9.2f} ms")
+    res["allocator_tuned"] = compiled.tune_allocator()
+    print(f"  allocator tuned as by quadlab serve: {res['allocator_tuned']}")
+
     docs = {}
     for dt in (0.01, 0.001):
         d = with_dt(base, dt)
