@@ -82,13 +82,14 @@ def median_time(fn, runs: int) -> tuple[float, float]:
 
 FIRST_CALL_CHILD = r"""
 import json, sys, time
-t0 = time.perf_counter()
+t0, c0 = time.perf_counter(), time.process_time()
 sys.path.insert(0, {src!r})
 import quadlab
-t1 = time.perf_counter()
+t1, c1 = time.perf_counter(), time.process_time()
 out = quadlab.simulate(json.loads({doc!r}))
-t2 = time.perf_counter()
-print(json.dumps({{"status": out["status"], "import_s": t1 - t0, "first_simulate_s": t2 - t1}}))
+t2, c2 = time.perf_counter(), time.process_time()
+print(json.dumps({{"status": out["status"], "import_s": t1 - t0, "first_simulate_s": t2 - t1,
+                  "import_cpu_s": c1 - c0, "first_simulate_cpu_s": c2 - c1}}))
 """
 
 
@@ -200,7 +201,8 @@ def main(argv: list[str] | None = None) -> int:
     for kind in ("warm", "cold"):
         fc = res[f"first_call_{kind}"]
         print(f"  first call after a start, {kind} numba cache: import {fc['import_s']:.2f} s + "
-              f"first simulate {fc['first_simulate_s']:.2f} s")
+              f"first simulate {fc['first_simulate_s']:.2f} s  (cpu {fc['import_cpu_s']:.2f} s + "
+              f"{fc['first_simulate_cpu_s']:.2f} s)")
 
     from quadlab.engine.inputs import validate
 
@@ -291,8 +293,11 @@ def main(argv: list[str] | None = None) -> int:
                     res["plain_0.01_cpu"] / res["simulate_0.01_cpu"] >= 100))
     targets.append(("< 300 MB at dt=0.001, stride 10", mem["ru_maxrss_after_MB"] < 300))
     targets.append(("validation ≤ 0.1 ms (cpu time)", res["validate_cpu"] <= 1e-4))
-    targets.append(("first call after a start ≤ 2 s with a warm cache (import + simulate)",
-                    res["first_call_warm"]["import_s"] + res["first_call_warm"]["first_simulate_s"] <= 2.0))
+    fc = res["first_call_warm"]
+    targets.append(("first call after a start ≤ 2 s with a warm cache (import + simulate, wall)",
+                    fc["import_s"] + fc["first_simulate_s"] <= 2.0))
+    targets.append(("first call after a start ≤ 2 s with a warm cache (import + simulate, cpu)",
+                    fc["import_cpu_s"] + fc["first_simulate_cpu_s"] <= 2.0))
     res["targets"] = {name: ok for name, ok in targets}
     print("targets:")
     for name, ok in targets:
