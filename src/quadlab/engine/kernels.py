@@ -8,9 +8,9 @@ Python: validation, the plan (a few floats), the three ``arctan2`` of the invers
 the Clarabel QP for the samples :func:`evaluate` flags, and the document assembly.
 
 Kernels are ``@njit(cache=True, error_model="numpy")``: IEEE semantics, a division by zero gives
-inf/NaN as in numpy, and no ``fastmath`` (NaN is data here, e.g. a lift-off sample). The cache lives in ``__pycache__`` beside this file, or under
-``NUMBA_CACHE_DIR`` when that is set (numba falls back to a user cache directory when the
-package directory is not writable). SI units throughout; shapes in each docstring, ``N1 = N + 1``
+inf/NaN as in numpy, and no ``fastmath`` (NaN is data here, e.g. a lift-off sample). The cache
+lives in ``__pycache__`` beside this file, or under ``NUMBA_CACHE_DIR`` when that is set (numba
+falls back to a user cache directory when the package directory is not writable). SI units throughout; shapes in each docstring, ``N1 = N + 1``
 samples, legs at index ``i − 1``.
 """
 from __future__ import annotations
@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit
 
 # SPEC §4.17 — directed edges (0-based legs) of every support polygon; the last two reverse 4, 5.
-# Tuples, not arrays: numba freezes a tuple into the code, a global array is unpickled per call.
+# Tuples: numba freezes them into the machine code as constants.
 EDGES = ((0, 1), (1, 3), (3, 2), (2, 0), (0, 3), (1, 2), (2, 1), (3, 0))
 # SPEC §3.4 support triangle (polygon order) of swing leg s = 1..4 (row 0 unused).
 SUPPORT_LEGS = ((0, 1, 2), (1, 3, 2), (0, 3, 2), (0, 1, 3), (0, 1, 2))
