@@ -8,9 +8,10 @@ from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 import quadlab
-from quadlab.service import schemas, services
+from quadlab.service import schemas, services, simulation
 from quadlab.service.deps import OwnedAttempt, SessionDep, TeacherToken
 from quadlab.service.errors import ApiError
+from quadlab.service.ratelimit import rate_limit
 
 router = APIRouter(prefix="/api")
 
@@ -39,8 +40,8 @@ def health() -> dict[str, str]:
     return {"status": "ok"}
 
 
-@router.post("/simulations", tags=["simulation"],
-             responses={200: RESULT_DOC, 422: {"model": schemas.InvalidInput}},
+@router.post("/simulations", tags=["simulation"], dependencies=[rate_limit("simulations")],
+             responses={200: RESULT_DOC, 422: {"model": schemas.InvalidInput}, 429: ERRORS, 503: ERRORS},
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def create_simulation(request: Request) -> Response:
@@ -51,8 +52,11 @@ async def create_simulation(request: Request) -> Response:
     except ApiError as exc:
         return _json({"schema_version": "1.1", "status": "invalid_input",
                       "errors": [{k: exc.error[k] for k in ("code", "field", "message", "message_en")}]}, 422)
-    result = await run_in_threadpool(quadlab.simulate, doc)
-    return _json(result, 422 if result.get("status") == "invalid_input" else 200)
+    out = await run_in_threadpool(simulation.simulate_light, doc, request.app.state.ops,
+                                  request.headers.get("x-queue-ticket"))
+    body, encoding = await run_in_threadpool(simulation.encode, out.body, request.headers.get("accept-encoding", ""))
+    return Response(body, status_code=422 if out.get("status") == "invalid_input" else 200, media_type=JSON,
+                    headers={**simulation.headers(out), **encoding})
 
 
 # --- classes -------------------------------------------------------------------------------------
@@ -74,7 +78,7 @@ def class_results(code: str, session: SessionDep, x_teacher_token: TeacherToken 
 # --- attempts ------------------------------------------------------------------------------------
 
 @router.post("/attempts", status_code=201, response_model=schemas.AttemptCreated, tags=["attempts"],
-             responses={404: ERRORS, 422: ERRORS})
+             dependencies=[rate_limit("attempts")], responses={404: ERRORS, 422: ERRORS, 429: ERRORS})
 def create_attempt(body: schemas.AttemptCreate, session: SessionDep) -> dict[str, Any]:
     attempt, token = services.create_attempt(session, body.student_name.strip(), body.student_number.strip(),
                                              body.class_code)
@@ -111,12 +115,18 @@ def save_step(number: int, body: schemas.StepSave, attempt: OwnedAttempt, sessio
 
 
 @router.post("/attempts/{attempt_id}/runs", tags=["attempts"],
-             responses={200: {"model": schemas.RunResponse}, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
-def run_attempt(attempt: OwnedAttempt, session: SessionDep, body: schemas.RunRequest | None = None) -> Response:
+             responses={200: {"model": schemas.RunResponse}, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS,
+                        503: ERRORS})
+def run_attempt(request: Request, attempt: OwnedAttempt, session: SessionDep,
+                body: schemas.RunRequest | None = None) -> Response:
     """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3."""
-    run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride)
+    ops, ticket = request.app.state.ops, request.headers.get("x-queue-ticket")
+    run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride,
+                                       simulate=lambda doc: simulation.simulate_light(doc, ops, ticket))
     head = orjson.dumps({"run": services.run_view(run), "return_to": attempt.return_to})
-    return Response(content=head[:-1] + b',"result":' + quadlab.dumps(result) + b"}", media_type=JSON)
+    content, encoding = simulation.encode(head[:-1] + b',"result":' + result.body + b"}",
+                                          request.headers.get("accept-encoding", ""))
+    return Response(content=content, media_type=JSON, headers={**simulation.headers(result), **encoding})
 
 
 @router.get("/attempts/{attempt_id}/questions", response_model=list[schemas.QuestionView], tags=["questions"],
@@ -144,7 +154,7 @@ def finish_attempt(attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]
 # --- designs -------------------------------------------------------------------------------------
 
 @router.post("/designs", status_code=201, response_model=schemas.DesignShared, tags=["designs"],
-             responses={422: {"model": schemas.InvalidInput}},
+             dependencies=[rate_limit("designs")], responses={422: {"model": schemas.InvalidInput}, 429: ERRORS},
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def share_design(request: Request, session: SessionDep) -> Any:

@@ -6,13 +6,17 @@ from pathlib import Path
 
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
-from fastapi.responses import FileResponse, HTMLResponse, JSONResponse
+from fastapi.responses import HTMLResponse, JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
 
 import quadlab
-from quadlab.service import db
+from quadlab.service import budgets, db, services, simulation
 from quadlab.service.api import router
+from quadlab.service.config import OpsConfig
 from quadlab.service.errors import ApiError
+from quadlab.service.http import SecurityHeaders, static_file
+from quadlab.service.opsapi import router as ops_router
+from quadlab.service.ratelimit import RateLimiter
 
 DEFAULT_STATIC_DIR = Path(__file__).resolve().parents[3] / "web" / "dist"
 
@@ -35,6 +39,7 @@ _ZH = {
     "less_than_equal": "应不大于 {le}",
     "string_too_short": "至少需要 {min_length} 个字符",
     "string_too_long": "至多 {max_length} 个字符",
+    "value_error": "不能保存：嵌套过深、过大、含无效的 Unicode（孤立代理项）或非有限的数",
 }
 
 
@@ -56,17 +61,18 @@ def _validation_error(_request: Request, exc: RequestValidationError) -> JSONRes
         field = ".".join(loc)
         value = e.get("input")
         missing = e.get("type") == "missing"
-        shown = repr(value) if not isinstance(value, dict) else "{…}"
+        shown = budgets.short(value)  # a short prefix: a 50 MB value is never echoed
         kind = e.get("type", "")
         code = "E_RANGE" if kind.startswith(("greater", "less", "string_too")) else "E_TYPE"
         errors.append({"code": code, "field": field,
                        "message": f"字段 {field or '(请求体)'} = {'缺失' if missing else shown}：{_zh(e)}。",
-                       "message_en": f"field {field or '(body)'} = {'missing' if missing else shown}: {e.get('msg')}."})
+                       "message_en": f"field {field or '(body)'} = {'missing' if missing else shown}: "
+                                     f"{budgets.short(e.get('msg', ''), 300)[1:-1] if len(e.get('msg', '')) > 300 else e.get('msg')}."})
     return JSONResponse({"errors": errors}, status_code=422)
 
 
 def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
-    return JSONResponse(exc.body(), status_code=exc.status)
+    return JSONResponse(exc.body(), status_code=exc.status, headers=getattr(exc, "headers", None))
 
 
 def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
@@ -75,7 +81,8 @@ def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:
                         status_code=exc.status_code, headers=getattr(exc, "headers", None))
 
 
-def create_app(database_url: str | None = None, static_dir: Path | None = None, migrate: bool = True) -> FastAPI:
+def create_app(database_url: str | None = None, static_dir: Path | None = None, migrate: bool = True,
+               ops: OpsConfig | None = None) -> FastAPI:
     """The application on ``database_url`` (default ``DATABASE_URL`` or ``sqlite:///data/quadlab.db``).
 
     Parameters
@@ -86,25 +93,36 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
         The built front end (default: ``web/dist`` of the repository).
     migrate : bool
         Run ``alembic upgrade head`` first.
+    ops : OpsConfig, optional
+        Budgets, queue, rate limits, headers (default: from the environment, docs/deploy.md).
     """
+    ops = ops or OpsConfig.from_environment()
+    budgets.configure(ops)
+    services.RESULTS.simulate = lambda doc: simulation.simulate_full(doc, ops)
     url = resolve_database_url(database_url)
     if migrate:
         db.upgrade(url)
     engine = db.make_engine(url)
     app = FastAPI(title="quadlab", version=quadlab.__version__,
                   description="Low-gravity quadruped robot virtual laboratory — JSON API (see docs/api.md).",
-                  openapi_url="/api/openapi.json", docs_url="/api/docs", redoc_url=None)
+                  openapi_url="/api/openapi.json", docs_url="/api/docs" if ops.api_docs else None, redoc_url=None)
+    app.state.ops = ops
+    app.state.rate_limiter = RateLimiter(ops)
+    app.add_middleware(budgets.BodyLimit, limit=ops.max_body_bytes)
+    app.add_middleware(SecurityHeaders, config=ops)
+    app.add_exception_handler(budgets.BodyTooLarge, budgets.body_too_large)
     app.state.engine = engine
     app.state.sessionmaker = db.make_sessionmaker(engine)
     app.add_exception_handler(ApiError, _api_error)
     app.add_exception_handler(RequestValidationError, _validation_error)
     app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
+    app.include_router(ops_router)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
 
     @app.get("/{path:path}", include_in_schema=False)
-    def front_end(path: str):
+    def front_end(path: str, request: Request):
         if path == "api" or path.startswith("api/"):
             return JSONResponse({"errors": [{"code": "E_NOT_FOUND", "field": "", "message": f"接口 /{path} 不存在。",
                                              "message_en": f"no API endpoint /{path}."}]}, status_code=404)
@@ -113,10 +131,10 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
             candidate = (root / path).resolve()
             if candidate.is_relative_to(root) and candidate.is_file():
                 hashed = path.startswith("assets/")  # Vite's content-hashed bundles
-                return FileResponse(candidate, headers={"Cache-Control": "public, max-age=31536000, immutable"
-                                                        if hashed else "no-cache"})
+                return static_file(candidate, request.headers.get("accept-encoding", ""),
+                                   "public, max-age=31536000, immutable" if hashed else "no-cache")
         if index.is_file():
-            return FileResponse(index, headers={"Cache-Control": "no-cache"})
+            return static_file(index, request.headers.get("accept-encoding", ""), "no-cache")
         return HTMLResponse(_NOT_BUILT)
 
     return app

@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from quadlab.service.budgets import BoundedJson
+
 
 class _Body(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -142,8 +144,8 @@ class AttemptCreated(AttemptState):
 
 
 class StepSave(_Body):
-    inputs: dict[str, Any] = Field(default_factory=dict)
-    result: dict[str, Any] | None = None
+    inputs: BoundedJson = Field(default_factory=dict)
+    result: BoundedJson | None = None
     started_at: datetime | None = None
 
 

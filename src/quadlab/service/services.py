@@ -44,6 +44,7 @@ class _ResultCache:
     """A small LRU of engine results keyed by the canonical design JSON (keys need stride 1)."""
 
     def __init__(self, size: int = 16) -> None:
+        self.simulate = quadlab.simulate  # the service sets the pool's (simulation.simulate_full)
         self._size = size
         self._items: OrderedDict[bytes, dict] = OrderedDict()
         self._lock = Lock()
@@ -54,7 +55,7 @@ class _ResultCache:
             if key in self._items:
                 self._items.move_to_end(key)
                 return self._items[key]
-        result = quadlab.simulate({**design, "timeseries_stride": 1})
+        result = self.simulate({**design, "timeseries_stride": 1})
         with self._lock:
             self._items[key] = result
             while len(self._items) > self._size:
@@ -269,12 +270,16 @@ def save_step(session: Session, attempt: Attempt, number: int, inputs: dict[str,
 
 # --- runs ---------------------------------------------------------------------------------------
 
-def run_attempt(session: Session, attempt: Attempt, stride: int) -> tuple[Run, dict[str, Any]]:
-    """Simulate the attempt's design (one transaction): record the run, send the student back on failure."""
+def run_attempt(session: Session, attempt: Attempt, stride: int,
+                simulate=quadlab.simulate) -> tuple[Run, dict[str, Any]]:
+    """Simulate the attempt's design (one transaction): record the run, send the student back on failure.
+
+    ``simulate`` maps an input document to its result document (the service passes the pool's).
+    """
     _require_open(attempt)
     _require_reached(attempt, S.WALK_STEP)
     design = design_of(attempt)
-    result = quadlab.simulate({**design, "timeseries_stride": stride})
+    result = simulate({**design, "timeseries_stride": stride})
     if result["status"] == "invalid_input":
         raise invalid_design(result["errors"])
     summary = result["summary"]

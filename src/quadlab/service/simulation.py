@@ -1,0 +1,91 @@
+"""Simulations as the service runs them: validated and budgeted here, computed in the pool.
+
+``prepare`` validates a document with the engine (milliseconds), counts its samples, refuses it
+above the sample budget (422 ``E_BUDGET``, before anything is computed) and raises the
+time-series stride so the response stays under ``max_response_bytes``.
+"""
+from __future__ import annotations
+
+import gzip
+from dataclasses import dataclass
+from typing import Any
+
+import quadlab
+from quadlab.engine.inputs import validate
+from quadlab.engine.result import invalid_input
+from quadlab.service import budgets
+from quadlab.service.config import OpsConfig
+from quadlab.service.pool import SimulationPool, get_pool
+
+GZIP_LEVEL = 4  # 15 MB of result JSON → ≈ 1.6 MB; zlib releases the interpreter while it works
+
+
+@dataclass
+class Prepared:
+    doc: dict[str, Any]
+    samples: int
+    stride: int
+    requested_stride: int
+
+
+def prepare(doc: Any, config: OpsConfig) -> Prepared | dict[str, Any]:
+    """The document ready to run, or the SPEC §2.12 ``invalid_input`` document. Raises 422 E_BUDGET."""
+    design = validate(doc)
+    if isinstance(design, list):
+        return invalid_input(design)
+    samples = budgets.sample_count(design.T_su, design.T_sw, design.dt)
+    budgets.check_sample_budget(samples, config.sample_budget)
+    stride = budgets.stride_for(samples, design.stride, config.max_response_bytes)
+    return Prepared({**doc, "timeseries_stride": stride}, samples, stride, design.stride)
+
+
+def pool_of(config: OpsConfig) -> SimulationPool:
+    return get_pool(config.sim_workers, config.queue_capacity, config.sim_timeout_s)
+
+
+class Simulated(dict):
+    """A result document without its series (``status``, ``summary``, ``input``…) with the whole
+    document serialised in ``body``: what ``services.run_attempt`` reads and the handler sends."""
+
+    body: bytes = b""
+    stride: int | None = None
+    samples: int | None = None
+    waited_s: float = 0.0
+
+
+def simulate_light(doc: dict[str, Any], config: OpsConfig, ticket: str | None = None) -> Simulated:
+    """Prepare and run ``doc`` in the pool (blocking the calling thread)."""
+    prepared = prepare(doc, config)
+    if isinstance(prepared, dict):
+        out = Simulated(prepared)
+        out.body = quadlab.dumps(prepared)
+        return out
+    outcome = pool_of(config).simulate(prepared.doc, prepared.samples, ticket=ticket)
+    out = Simulated(outcome.light)
+    out.body, out.stride, out.samples, out.waited_s = outcome.body, prepared.stride, prepared.samples, outcome.waited_s
+    return out
+
+
+def simulate_full(doc: dict[str, Any], config: OpsConfig) -> dict[str, Any]:
+    """The whole result document (numpy arrays) of ``doc``, computed in the pool, within the budget."""
+    prepared = prepare(doc, config)
+    if isinstance(prepared, dict):
+        return prepared
+    return pool_of(config).simulate_full({**doc, "timeseries_stride": prepared.requested_stride}, prepared.samples)
+
+
+def headers(out: Simulated) -> dict[str, str]:
+    """What the client learns about how its simulation ran (stride used, samples, time queued)."""
+    h = {}
+    if out.stride is not None:
+        h["X-Timeseries-Stride"] = str(out.stride)
+        h["X-Sample-Count"] = str(out.samples)
+        h["X-Queue-Wait-Ms"] = str(int(out.waited_s * 1000))
+    return h
+
+
+def encode(body: bytes, accept_encoding: str) -> tuple[bytes, dict[str, str]]:
+    """``body`` gzip-compressed when the client accepts it and it is worth it (call in a thread)."""
+    if len(body) > 4096 and "gzip" in accept_encoding.lower():
+        return gzip.compress(body, compresslevel=GZIP_LEVEL), {"Content-Encoding": "gzip", "Vary": "Accept-Encoding"}
+    return body, {"Vary": "Accept-Encoding"}
