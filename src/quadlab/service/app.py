@@ -8,6 +8,7 @@ from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from fastapi.responses import HTMLResponse, JSONResponse
 from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.routing import Match
 
 import quadlab
 from quadlab.service import budgets, db, services, simulation
@@ -120,10 +121,15 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
     app.include_router(ops_router)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
+    api_routes = [r for r in (*router.routes, *ops_router.routes) if getattr(r, "methods", None)]
 
     @app.get("/{path:path}", include_in_schema=False)
     def front_end(path: str, request: Request):
         if path == "api" or path.startswith("api/"):
+            allowed = sorted({m for r in api_routes if r.matches(request.scope)[0] is Match.PARTIAL
+                              for m in r.methods})
+            if allowed:
+                raise StarletteHTTPException(405, headers={"Allow": ", ".join(allowed)})
             return JSONResponse({"errors": [{"code": "E_NOT_FOUND", "field": "", "message": f"接口 /{path} 不存在。",
                                              "message_en": f"no API endpoint /{path}."}]}, status_code=404)
         index = root / "index.html"

@@ -47,9 +47,18 @@ def _full(doc: dict[str, Any]) -> dict[str, Any]:
     return quadlab.simulate(doc)
 
 
-def _warm() -> int:
-    import quadlab  # noqa: F401 - numpy and the engine imported before the first request
+def _init() -> None:
+    """A worker's start: die with the web process, import numpy and the engine before any task (a
+    replacement worker's import does not count against the next task's time limit)."""
+    die_with_parent()
+    import quadlab
+    from quadlab.engine.inputs import example_input
 
+    # the engine's first-call costs (lazy imports of the QP solver, …) on a 161-sample completed cycle
+    quadlab.dumps(quadlab.simulate({**example_input(2), "dt_s": 0.1, "gait": {"T_su_s": 2.0, "T_sw_s": 2.0}}))
+
+
+def _warm() -> int:
     return 0
 
 
@@ -91,7 +100,7 @@ class SimulationPool:
         PR_SET_PDEATHSIG fires when the *thread* that started it ends."""
         from pebble import ProcessPool
 
-        self._pool = ProcessPool(max_workers=self.workers, initializer=die_with_parent,
+        self._pool = ProcessPool(max_workers=self.workers, initializer=_init,
                                  context=multiprocessing.get_context("spawn"))
         for f in [self._pool.schedule(_warm) for _ in range(self.workers)]:
             try:
@@ -167,10 +176,15 @@ class SimulationPool:
         job_id, job = self._enter(samples, ticket)
         measured = False
         try:
-            future = self._pool.schedule(fn, args=args, timeout=self.timeout_s)
+            future = self._pool.schedule(fn, args=args)
+            # the time limit counts from the worker's start on this job (not a replacement's start-up)
+            started = time.monotonic()
+            while not future.running() and not future.done() and time.monotonic() - started < 120:
+                time.sleep(0.005)
             try:
-                out = future.result()
+                out = future.result(timeout=self.timeout_s)
             except (TimeoutError, FutureTimeout):
+                future.cancel()  # pebble stops the worker running it and starts a new one
                 raise ApiError(503, "E_TIMEOUT",
                                f"仿真超过了 {self.timeout_s:g} 秒的时限，已被停止：请增大 Δt 或缩短 T_su、T_sw 后重试。",
                                f"the simulation ran longer than the limit of {self.timeout_s:g} s and was stopped: "
