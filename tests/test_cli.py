@@ -337,7 +337,7 @@ def fake_serve(monkeypatch):
 
     calls = []
     monkeypatch.setattr(server, "serve", lambda host, port, database_url, workers:
-                        calls.append((host, port, database_url) + ((workers,) if workers != 2 else ())))
+                        calls.append((host, port, database_url) + ((workers,) if workers != 1 else ())))
     return calls
 
 
@@ -353,9 +353,9 @@ def test_serve_environment_and_options(fake_serve, monkeypatch, capsys):
     monkeypatch.setenv("DATABASE_URL", "sqlite:///tmp/x.db")
     assert run(["serve"], capsys)[0] == 0
     assert run(["serve", "--host", "0.0.0.0", "--port", "8001", "--database", "postgresql://db/q"], capsys)[0] == 0
-    assert run(["serve", "--workers", "1"], capsys)[0] == 0
+    assert run(["serve", "--workers", "2"], capsys)[0] == 0
     assert fake_serve == [("127.0.0.1", 9123, "sqlite:///tmp/x.db"), ("0.0.0.0", 8001, "postgresql://db/q"),
-                          ("127.0.0.1", 9123, "sqlite:///tmp/x.db", 1)]
+                          ("127.0.0.1", 9123, "sqlite:///tmp/x.db", 2)]
     assert run(["serve", "--workers", "0"], capsys)[0] == 2
 
 

@@ -518,8 +518,9 @@ def _parser() -> argparse.ArgumentParser:
     sv.add_argument("--host", default="127.0.0.1", help="address to bind (default 127.0.0.1)")
     sv.add_argument("--port", type=int, default=None, help="port (default $PORT or 8000)")
     sv.add_argument("--database", metavar="URL", default=None, help="database URL (default $DATABASE_URL)")
-    sv.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
-                    help="server processes (default: 2, or 1 on a one-core machine); the engine is CPU-bound")
+    sv.add_argument("--workers", type=int, default=1,
+                    help="web processes (default 1); simulations run in a pool of QUADLAB_SIM_WORKERS processes "
+                         "(default: the cores, shared among the web processes), see docs/deploy.md")
     sv.set_defaults(func=_cmd_serve)
     return p
 

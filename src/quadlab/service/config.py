@@ -48,11 +48,13 @@ def _flag(name: str, default: bool) -> bool:
 
 
 def default_sim_workers() -> int:
-    """Simulation processes: the cores this process may use (the engine is CPU-bound numpy)."""
+    """Simulation processes of one web process: the cores this process may use (the engine is
+    CPU-bound numpy), shared among the ``QUADLAB_WEB_WORKERS`` web processes of ``quadlab serve``."""
     try:
-        return max(1, len(os.sched_getaffinity(0)))
+        cores = len(os.sched_getaffinity(0))
     except AttributeError:  # pragma: no cover - not Linux
-        return max(1, os.cpu_count() or 1)
+        cores = os.cpu_count() or 1
+    return max(1, cores // _int("QUADLAB_WEB_WORKERS", 1, lo=1))
 
 
 @dataclass(frozen=True)
