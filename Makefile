@@ -4,6 +4,10 @@ VENV    := .venv
 BIN     := $(VENV)/bin
 STAMP   := $(VENV)/.installed
 WEBDEPS := web/node_modules/.installed
+# the front end is rebuilt only when one of its sources changed (web/dist/.built is the stamp)
+WEBSRC  := $(shell find web/src web/public -type f 2>/dev/null) web/index.html web/package.json \
+           web/package-lock.json web/vite.config.ts web/tsconfig.json web/scripts/compress.mjs
+WEBDIST := web/dist/.built
 PORT    ?= 8000
 
 .PHONY: run serve test test-py test-web e2e bench web-build lock
@@ -19,8 +23,11 @@ $(WEBDEPS): web/package.json web/package-lock.json
 	cd web && npm ci --no-audit --no-fund
 	touch $@
 
-web-build: $(WEBDEPS)
+web-build: $(WEBDIST)
+
+$(WEBDIST): $(WEBDEPS) $(WEBSRC)
 	cd web && npm run build
+	touch $@
 
 run: $(STAMP)
 	$(BIN)/quadlab example 2 | $(BIN)/quadlab run -

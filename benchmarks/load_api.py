@@ -1,9 +1,20 @@
-"""Load test of ``POST /api/simulations`` (issue #3): latency and simulations per second.
+"""Load test of the platform: simulations (issue #3), whole attempts by students (issue 7).
 
 Usage::
 
     PYTHONPATH=src python3 benchmarks/load_api.py [--levels 1,5,20] [--requests 60] [--seconds 20]
                                                   [--url http://127.0.0.1:PORT] [--json OUT]
+    PYTHONPATH=src python3 benchmarks/load_api.py --mode students [--students 200] [--seconds 300]
+    PYTHONPATH=src python3 benchmarks/load_api.py --mode flood [--students 50] [--seconds 120]
+    PYTHONPATH=src python3 benchmarks/load_api.py --mode saturation [--seconds 30]
+
+``--mode students``: each student does whole attempts as the front end does (create, 13 step
+saves, the preview simulation, the 12 questions, the recorded run, finish) with a think time of
+2–8 s between requests; targets (issue 7): 0 errors, p95 ≤ 500 ms for every endpoint but the
+simulations, p95 ≤ 1.5 s for the simulations. ``--mode flood``: the same without think time
+(target: no error). ``--mode saturation``: four budget-sized simulations (199,201 samples) kept in
+flight while ``GET /api/health`` and a step save are timed (target p95 < 200 ms), with the same
+two timed first on the idle server (the ratio is the figure to trust on a shared machine).
 
 Starts the platform itself (``python -m quadlab.cli serve`` on 127.0.0.1, a free port, a
 throw-away SQLite database) unless ``--url`` names a server already running on this machine,
@@ -58,7 +69,7 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
-def start_server(tmp: str) -> tuple[subprocess.Popen, str]:
+def start_server(tmp: str, env: dict | None = None) -> tuple[subprocess.Popen, str]:
     """The platform on 127.0.0.1 with a throw-away database; waits for /api/health (≤ 60 s)."""
     port = free_port()
     venv = ROOT / ".venv" / "bin" / "quadlab"
@@ -67,7 +78,7 @@ def start_server(tmp: str) -> tuple[subprocess.Popen, str]:
         cmd = [str(venv), "serve", "--host", "127.0.0.1", "--port", str(port), "--database", db]
     else:
         cmd = [sys.executable, "-m", "quadlab.cli", "serve", "--host", "127.0.0.1", "--port", str(port), "--database", db]
-    env = {**os.environ, "PYTHONPATH": str(ROOT / "src")}
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "QUADLAB_LOG_LEVEL": "warning", **(env or {})}
     log = open(Path(tmp) / "server.log", "wb")
     proc = subprocess.Popen(cmd, cwd=tmp, env=env, stdout=log, stderr=subprocess.STDOUT)
     url = f"http://127.0.0.1:{port}"
@@ -166,8 +177,200 @@ def breakdown(runs: int = 15) -> dict:
     return {"simulate_ms": statistics.median(sims) * 1000, "dumps_ms": statistics.median(dumps) * 1000, "body_bytes": size}
 
 
+# --- whole attempts (issue 7) ------------------------------------------------------------------------
+
+DESIGN_PARTS = {2: ("slope_deg", "gravity"), 3: ("frame",), 4: ("layout",), 5: ("legs",),
+                6: ("swing_trajectory", "gait", "dt_s", "s_ref")}
+TARGET_P95_LIGHT_MS = 500.0
+TARGET_P95_SIM_MS = 1500.0
+TARGET_P95_SATURATED_MS = 200.0
+SIM_ROUTES = ("POST /api/simulations", "POST /api/attempts/{id}/runs")
+
+
+class Tally:
+    """Latencies per route template, errors by kind, bytes received (compressed, as on the wire)."""
+
+    def __init__(self) -> None:
+        self.latency: dict[str, list[float]] = {}
+        self.errors: dict[str, int] = {}
+        self.bytes_in = 0
+        self.attempts_done = 0
+
+    def add(self, route: str, seconds: float) -> None:
+        self.latency.setdefault(route, []).append(seconds)
+
+    def error(self, kind: str) -> None:
+        self.errors[kind] = self.errors.get(kind, 0) + 1
+
+
+async def _call(client: httpx.AsyncClient, tally: Tally, route: str, method: str, path: str,
+                expect: int = 200, **kw) -> httpx.Response | None:
+    t0 = time.perf_counter()
+    try:
+        r = await client.request(method, path, **kw)
+    except httpx.HTTPError as e:
+        tally.error(f"{route}: {type(e).__name__}")
+        return None
+    tally.add(route, time.perf_counter() - t0)
+    tally.bytes_in += int(r.headers.get("content-length", len(r.content)))
+    if r.status_code != expect:
+        tally.error(f"{route}: HTTP {r.status_code}")
+        return None
+    return r
+
+
+async def student(client: httpx.AsyncClient, tally: Tally, rng, think: tuple[float, float], deadline: float,
+                  number: int) -> None:
+    """Whole attempts, request after request, until ``deadline``; a failed request ends the attempt."""
+    doc = example_input(2)
+
+    async def pause() -> None:
+        if think[1] > 0:
+            await asyncio.sleep(rng.uniform(*think))
+
+    while time.monotonic() < deadline:
+        await pause()
+        r = await _call(client, tally, "POST /api/attempts", "POST", "/api/attempts", 201,
+                        json={"student_name": f"学生{number}", "student_number": f"2026{number:05d}"})
+        if r is None:
+            continue
+        aid, h = r.json()["attempt_id"], {"X-Attempt-Token": r.json()["attempt_token"]}
+        base = f"/api/attempts/{aid}"
+
+        async def save(n: int, inputs: dict) -> bool:
+            await pause()
+            return await _call(client, tally, "PUT /api/attempts/{id}/steps/{n}", "PUT", f"{base}/steps/{n}",
+                               json={"inputs": inputs}, headers=h) is not None
+
+        async def answer_step(n: int) -> bool:
+            await pause()
+            qs = await _call(client, tally, "GET /api/attempts/{id}/questions", "GET", f"{base}/questions", headers=h)
+            if qs is None:
+                return False
+            for q in (q for q in qs.json() if q["step_number"] == n):
+                await pause()
+                if await _call(client, tally, "POST /api/attempts/{id}/questions/{q}/answer", "POST",
+                               f"{base}/questions/{q['id']}/answer", headers=h,
+                               json={"answer": 1.0 if q["kind"] == "numeric" else "A"}) is None:
+                    return False
+            return True
+
+        ok = await save(1, {"student_name": f"学生{number}", "student_number": f"2026{number:05d}"})
+        for n, keys in DESIGN_PARTS.items():
+            ok = ok and await save(n, {k: doc[k] for k in keys if k in doc})
+        if ok:
+            await pause()
+            ok = await _call(client, tally, "POST /api/simulations", "POST", "/api/simulations",
+                             json={**doc, "timeseries_stride": STRIDE}) is not None
+        for n in (7, 8):
+            ok = ok and await answer_step(n) and await save(n, {})
+        if ok:
+            await pause()
+            ok = await _call(client, tally, "POST /api/attempts/{id}/runs", "POST", f"{base}/runs", headers=h,
+                             json={"timeseries_stride": STRIDE}) is not None
+        ok = ok and await save(9, {})
+        for n in (10, 11):
+            ok = ok and await answer_step(n) and await save(n, {})
+        for n in (12, 13):
+            ok = ok and await save(n, {})
+        if ok:
+            await pause()
+            if await _call(client, tally, "GET /api/attempts/{id}", "GET", base, headers=h) is not None and \
+                    await _call(client, tally, "POST /api/attempts/{id}/finish", "POST", f"{base}/finish", headers=h):
+                tally.attempts_done += 1
+
+
+async def run_students(url: str, students: int, think: tuple[float, float], seconds: float, seed: int = 7) -> dict:
+    import random
+
+    tally = Tally()
+    deadline = time.monotonic() + seconds
+    limits = httpx.Limits(max_connections=students, max_keepalive_connections=students)
+    async with httpx.AsyncClient(base_url=url, timeout=120.0, limits=limits,
+                                 headers={"accept-encoding": "gzip"}) as client:
+        rngs = [random.Random(seed * 1000 + i) for i in range(students)]
+        t0 = time.perf_counter()
+        # the students arrive over the first think interval, not all in the same millisecond
+        async def arrive(i: int) -> None:
+            await asyncio.sleep(rngs[i].uniform(0, think[1]))
+            await student(client, tally, rngs[i], think, deadline, i)
+
+        await asyncio.gather(*(arrive(i) for i in range(students)))
+        wall = time.perf_counter() - t0
+    routes = {}
+    for route, xs in sorted(tally.latency.items()):
+        routes[route] = {"n": len(xs), "p50_ms": percentile(xs, 50) * 1000, "p95_ms": percentile(xs, 95) * 1000,
+                         "max_ms": max(xs) * 1000}
+    return {"students": students, "think_s": list(think), "seconds": seconds, "wall_s": wall, "routes": routes,
+            "errors": sum(tally.errors.values()), "error_kinds": tally.errors, "attempts_done": tally.attempts_done,
+            "requests": sum(len(x) for x in tally.latency.values()), "bytes_in": tally.bytes_in}
+
+
+def print_students(r: dict, targets: bool) -> list[str]:
+    print(f"{r['students']} students, think {r['think_s'][0]:g}–{r['think_s'][1]:g} s, {r['wall_s']:.0f} s: "
+          f"{r['requests']} requests, {r['attempts_done']} whole attempts, {r['errors']} errors "
+          f"{r['error_kinds'] if r['errors'] else ''}; {r['bytes_in'] / 1e6:.1f} MB received")
+    print(f"  {'route':<48} {'n':>6} {'p50 ms':>8} {'p95 ms':>8} {'max ms':>8}")
+    verdicts = []
+    for route, v in r["routes"].items():
+        target = TARGET_P95_SIM_MS if route in SIM_ROUTES else TARGET_P95_LIGHT_MS
+        mark = ("met" if v["p95_ms"] <= target else "MISSED") if targets else ""
+        print(f"  {route:<48} {v['n']:>6} {v['p50_ms']:>8.1f} {v['p95_ms']:>8.1f} {v['max_ms']:>8.1f}  "
+              + (f"target ≤ {target:.0f}: {mark}" if targets else ""))
+        if targets and v["p95_ms"] > target:
+            verdicts.append(route)
+    return verdicts
+
+
+async def saturation(url: str, seconds: float) -> dict:
+    """Four budget-sized simulations in flight; health and a step save timed meanwhile (and idle)."""
+    big = {**example_input(2), "dt_s": 0.001, "gait": {"T_su_s": 24.9, "T_sw_s": 24.9}, "timeseries_stride": 1}
+    async with httpx.AsyncClient(base_url=url, timeout=300.0, headers={"accept-encoding": "gzip"}) as client:
+        r = await client.post("/api/attempts", json={"student_name": "测", "student_number": "1"})
+        aid, h = r.json()["attempt_id"], {"X-Attempt-Token": r.json()["attempt_token"]}
+
+        async def probe(until: float) -> dict[str, list[float]]:
+            out: dict[str, list[float]] = {"GET /api/health": [], "PUT /api/attempts/{id}/steps/1": []}
+            while time.monotonic() < until:
+                for route, call in (("GET /api/health", lambda: client.get("/api/health")),
+                                    ("PUT /api/attempts/{id}/steps/1", lambda: client.put(
+                                        f"/api/attempts/{aid}/steps/1", json={"inputs": {"n": 1}}, headers=h))):
+                    t0 = time.perf_counter()
+                    resp = await call()
+                    assert resp.status_code == 200, resp.text
+                    out[route].append(time.perf_counter() - t0)
+                await asyncio.sleep(0.1)
+            return out
+
+        idle = await probe(time.monotonic() + min(10.0, seconds / 2))
+        stop = time.monotonic() + seconds
+        sims: list[float] = []
+        statuses: dict[int, int] = {}
+
+        async def simulate_forever() -> None:
+            while time.monotonic() < stop:
+                t0 = time.perf_counter()
+                resp = await client.post("/api/simulations", json=big)
+                statuses[resp.status_code] = statuses.get(resp.status_code, 0) + 1
+                sims.append(time.perf_counter() - t0)
+
+        tasks = [asyncio.create_task(simulate_forever()) for _ in range(4)]
+        await asyncio.sleep(1.0)  # all four submitted
+        busy = await probe(stop)
+        await asyncio.gather(*tasks)
+
+    def stats(d):
+        return {k: {"n": len(v), "p50_ms": percentile(v, 50) * 1000, "p95_ms": percentile(v, 95) * 1000}
+                for k, v in d.items()}
+
+    return {"idle": stats(idle), "saturated": stats(busy), "simulations": len(sims),
+            "simulation_statuses": statuses, "simulation_p50_s": percentile(sims, 50) if sims else None}
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
+    ap.add_argument("--mode", choices=("simulations", "students", "flood", "saturation"), default="simulations")
+    ap.add_argument("--students", type=int, default=None, help="students (200 for students, 50 for flood)")
     ap.add_argument("--levels", default="1,5,20", help="concurrent clients per level, comma-separated")
     ap.add_argument("--requests", type=int, default=60, help="requests per level (at least the clients)")
     ap.add_argument("--seconds", type=float, default=20.0, help="time bound per level [s]")
@@ -175,6 +378,8 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--url", default=None, help="an already running server on this machine (127.0.0.1)")
     ap.add_argument("--json", default=None, help="also write the figures to this file")
     args = ap.parse_args(argv)
+    if args.mode != "simulations":
+        return main_attempts(args)
     levels = [int(x) for x in args.levels.split(",") if x.strip()]
     if args.url and not httpx.URL(args.url).host in ("127.0.0.1", "localhost", "::1"):
         raise SystemExit("--url must be a server on this machine (127.0.0.1, localhost or ::1)")
@@ -220,6 +425,38 @@ def main(argv: list[str] | None = None) -> int:
           f"{one['p50_ms']:.1f} ms" if one else "")
     if args.json:
         Path(args.json).write_text(json.dumps({"levels": rows, "breakdown": parts, "framework_ms": rest}, indent=2))
+    return 0
+
+
+def main_attempts(args) -> int:
+    seconds = args.seconds if args.seconds != 20.0 else {"students": 300.0, "flood": 120.0, "saturation": 30.0}[args.mode]
+    with tempfile.TemporaryDirectory(prefix="quadlab-load-") as tmp:
+        proc, url = (None, args.url) if args.url else start_server(tmp)
+        try:
+            if args.mode == "saturation":
+                out = asyncio.run(saturation(url, seconds))
+                print(f"four budget-sized simulations in flight ({out['simulations']} done, statuses "
+                      f"{out['simulation_statuses']}, p50 {out['simulation_p50_s']:.1f} s each); {os.cpu_count()} cores, "
+                      f"load average {os.getloadavg()[0]:.1f}")
+                for route in out["idle"]:
+                    i, b = out["idle"][route], out["saturated"][route]
+                    print(f"  {route:<34} idle p95 {i['p95_ms']:7.1f} ms (n {i['n']}), saturated p95 {b['p95_ms']:7.1f} ms "
+                          f"(n {b['n']}), ratio {b['p95_ms'] / i['p95_ms']:.1f}; target < {TARGET_P95_SATURATED_MS:.0f}: "
+                          + ("met" if b["p95_ms"] < TARGET_P95_SATURATED_MS else "MISSED"))
+            else:
+                n = args.students or (200 if args.mode == "students" else 50)
+                think = (2.0, 8.0) if args.mode == "students" else (0.0, 0.0)
+                out = asyncio.run(run_students(url, n, think, seconds))
+                print(f"{args.mode}: {os.cpu_count()} cores, load average {os.getloadavg()[0]:.1f} "
+                      "(other work on the machine slows every figure)")
+                missed = print_students(out, targets=args.mode == "students")
+                ok = out["errors"] == 0 and not missed
+                print(("targets met" if ok else f"MISSED: {missed or ''} {out['errors']} errors"))
+        finally:
+            if proc is not None:
+                stop_server(proc)
+    if args.json:
+        Path(args.json).write_text(json.dumps({"mode": args.mode, **out}, indent=2, ensure_ascii=False))
     return 0
 
 

@@ -74,7 +74,8 @@ try {
       requestAnimationFrame(tick)
     })
     const scrubber = document.querySelector('[data-testid="walk-scrubber"]')
-    return { windows, elapsed_s: (performance.now() - t1) / 1000, index: Number(scrubber?.value ?? 0), phases: [...phases] }
+    const triangles = Math.max(0, ...[...document.querySelectorAll('canvas')].map((c) => Number(c.dataset.triangles ?? 0)))
+    return { triangles, windows, elapsed_s: (performance.now() - t1) / 1000, index: Number(scrubber?.value ?? 0), phases: [...phases] }
   }, seconds)
   const sorted = [...result.windows].sort((a, b) => a - b)
   const median = sorted.length % 2 ? sorted[(sorted.length - 1) / 2] : (sorted[sorted.length / 2 - 1] + sorted[sorted.length / 2]) / 2
@@ -87,6 +88,7 @@ try {
     webgl,
     windows_fps: result.windows.map((x) => Math.round(x * 10) / 10),
     median_fps: Math.round(median * 10) / 10,
+    triangles_per_frame: result.triangles,
     target_fps: 30,
     samples_advanced: result.index,
     phases_seen: result.phases,

@@ -36,6 +36,11 @@ test("a student completes a whole experiment and downloads the report", async ({
   };
   const pageErrors: string[] = [];
   page.on("pageerror", (e) => pageErrors.push(e.message));
+  // the platform runs under its Content-Security-Policy (issue 7): nothing it loads may be refused
+  const refused: string[] = [];
+  page.on("console", (m) => {
+    if (/Content.Security.Policy|Refused to/i.test(m.text())) refused.push(m.text());
+  });
 
   // 1 · introduction
   await intro(page, "张三", "20260001");
@@ -225,6 +230,7 @@ test("a student completes a whole experiment and downloads the report", async ({
   await file.saveAs(`${shots.dir}/report.pdf`);
 
   expect(pageErrors, "no uncaught error in the page").toEqual([]);
+  expect(refused, "nothing refused by the Content-Security-Policy").toEqual([]);
 
   // -------- no answer key reached the client before its question was submitted --------
   await test.step("no answer key in any API response before its submission", async () => {

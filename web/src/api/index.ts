@@ -1,6 +1,7 @@
 // The one place the front end talks to the service (JSON API under /api), through the client
 // generated from the OpenAPI schema.
 import { ApiError, http, toError, unwrap, type Schemas } from "./client";
+import { ticketDone, ticketHeaders } from "./queue";
 import type { InputDocument } from "../model/document";
 import type { ResultDoc } from "../model/result";
 import type { FieldError } from "../model/validate";
@@ -20,7 +21,9 @@ const hdr = (a: AttemptInfo) => ({ "x-attempt-token": a.token });
 
 /** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/simulations", { body: doc as unknown as Record<string, never> });
+  const { data, error, response } = await http
+    .POST("/api/simulations", { body: doc as unknown as Record<string, never>, headers: ticketHeaders() })
+    .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
     return { errors: (error as { errors: FieldError[] }).errors };
   }
@@ -49,10 +52,13 @@ export const saveStep = (a: AttemptInfo, number: number, inputs: Record<string, 
 
 /** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run). */
 export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunResponse | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/attempts/{attempt_id}/runs", {
-    params: { path: { attempt_id: a.id }, header: hdr(a) },
-    body: { timeseries_stride: stride },
-  });
+  const { data, error, response } = await http
+    .POST("/api/attempts/{attempt_id}/runs", {
+      params: { path: { attempt_id: a.id }, header: hdr(a) },
+      body: { timeseries_stride: stride },
+      headers: ticketHeaders(),
+    })
+    .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
     const errs = (error as { errors: FieldError[] }).errors;
     if (errs.every((e) => e.field)) return { errors: errs };

@@ -175,6 +175,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/bandwidth": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Bandwidth
+         * @description ``bytes`` of incompressible data, never cached: the client times the download.
+         */
+        get: operations["bandwidth_api_bandwidth_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/classes": {
         parameters: {
             query?: never;
@@ -255,6 +275,27 @@ export interface paths {
         };
         /** Health */
         get: operations["health_api_health_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/queue": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Queue Status
+         * @description The simulation queue of this instance; with ``ticket`` (the ``X-Queue-Ticket`` a waiting
+         *     simulation request sent) its place and expected wait.
+         */
+        get: operations["queue_status_api_queue_get"];
         put?: never;
         post?: never;
         delete?: never;
@@ -664,6 +705,43 @@ export interface components {
             /** Unit */
             unit: string | null;
         };
+        /** QueueStatus */
+        QueueStatus: {
+            /**
+             * Capacity
+             * @description simulations that may wait before a new one is refused (503)
+             */
+            capacity: number;
+            /**
+             * Expected Wait S
+             * @description expected seconds before the ticket's (or a new) simulation starts
+             */
+            expected_wait_s: number;
+            /**
+             * Place
+             * @description 1 = next to run; 0 = running; null = unknown ticket or none given
+             */
+            place: number | null;
+            /** Running */
+            running: number;
+            /**
+             * Seconds Per Sample
+             * @description moving average of measured simulation time per sample [s]
+             */
+            seconds_per_sample: number;
+            /**
+             * Ticket State
+             * @description none | waiting | running: the request carrying this X-Queue-Ticket
+             */
+            ticket_state: string;
+            /** Waiting */
+            waiting: number;
+            /**
+             * Workers
+             * @description simulation processes of this instance
+             */
+            workers: number;
+        };
         /** RunRequest */
         RunRequest: {
             /**
@@ -852,6 +930,15 @@ export interface operations {
             };
             /** @description Unprocessable Entity */
             422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -1207,6 +1294,15 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     save_step_api_attempts__attempt_id__steps__number__put: {
@@ -1337,6 +1433,39 @@ export interface operations {
             };
         };
     };
+    bandwidth_api_bandwidth_get: {
+        parameters: {
+            query?: {
+                /** @description payload size [B], at most 4 MiB */
+                bytes?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "application/octet-stream": unknown;
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     create_class_api_classes_post: {
         parameters: {
             query?: never;
@@ -1453,6 +1582,15 @@ export interface operations {
                     "application/json": components["schemas"]["InvalidInput"];
                 };
             };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_design_api_designs__code__get: {
@@ -1515,6 +1653,37 @@ export interface operations {
             };
         };
     };
+    queue_status_api_queue_get: {
+        parameters: {
+            query?: {
+                ticket?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueStatus"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     create_simulation_api_simulations_post: {
         parameters: {
             query?: never;
@@ -1544,6 +1713,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["InvalidInput"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };

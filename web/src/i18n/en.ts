@@ -7,6 +7,8 @@ export default {
     student: "Student",
     progress: "Progress: step {n} of {total}",
     busy: "Computing, please wait…",
+    queueWaiting: "In the queue: you are number {place}, expected wait about {wait} s",
+    queueRunning: "Your turn: simulating…",
     next: "Next",
     back: "Back",
     save: "Save step",

@@ -7,6 +7,8 @@ export default {
     student: "学生",
     progress: "进度：第 {n} / {total} 步",
     busy: "正在计算，请稍候…",
+    queueWaiting: "在线排队中：你是第 {place} 位，预计等待约 {wait} 秒",
+    queueRunning: "已轮到你，正在仿真…",
     next: "下一步",
     back: "上一步",
     save: "保存本步",

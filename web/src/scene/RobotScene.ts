@@ -194,6 +194,10 @@ export class RobotScene {
     if (this.disposed) return
     this.controls.update()
     this.renderer.render(this.scene, this.camera)
+    // triangles of the last frame, read by benchmarks/web_fps.mjs for the quality sheet (docs/quality.md)
+    const triangles = String(this.renderer.info.render.triangles)
+    const canvas = this.renderer.domElement
+    if (canvas.dataset.triangles !== triangles) canvas.dataset.triangles = triangles
     this.labelRenderer.render(this.scene, this.camera)
     this.declutterLabels()
   }
