@@ -220,15 +220,16 @@ async def _call(client: httpx.AsyncClient, tally: Tally, route: str, method: str
 
 
 async def student(client: httpx.AsyncClient, tally: Tally, rng, think: tuple[float, float], deadline: float,
-                  number: int) -> None:
-    """Whole attempts, request after request, until ``deadline``; a failed request ends the attempt."""
+                  number: int, attempts: int | None = None) -> None:
+    """Whole attempts, request after request, until ``deadline`` (or ``attempts`` done); a failed
+    request ends the attempt."""
     doc = example_input(2)
 
     async def pause() -> None:
         if think[1] > 0:
             await asyncio.sleep(rng.uniform(*think))
 
-    while time.monotonic() < deadline:
+    while time.monotonic() < deadline and (attempts is None or tally.attempts_done < attempts):
         await pause()
         r = await _call(client, tally, "POST /api/attempts", "POST", "/api/attempts", 201,
                         json={"student_name": f"学生{number}", "student_number": f"2026{number:05d}"})
@@ -280,7 +281,8 @@ async def student(client: httpx.AsyncClient, tally: Tally, rng, think: tuple[flo
                 tally.attempts_done += 1
 
 
-async def run_students(url: str, students: int, think: tuple[float, float], seconds: float, seed: int = 7) -> dict:
+async def run_students(url: str, students: int, think: tuple[float, float], seconds: float, seed: int = 7,
+                       attempts: int | None = None) -> dict:
     import random
 
     tally = Tally()
@@ -293,7 +295,7 @@ async def run_students(url: str, students: int, think: tuple[float, float], seco
         # the students arrive over the first think interval, not all in the same millisecond
         async def arrive(i: int) -> None:
             await asyncio.sleep(rngs[i].uniform(0, think[1]))
-            await student(client, tally, rngs[i], think, deadline, i)
+            await student(client, tally, rngs[i], think, deadline, i, attempts)
 
         await asyncio.gather(*(arrive(i) for i in range(students)))
         wall = time.perf_counter() - t0

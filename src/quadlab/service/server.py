@@ -47,6 +47,10 @@ def serve(host: str = "127.0.0.1", port: int = 8000, database_url: str | None = 
 
 def app_from_environment():
     """The app of one worker process of :func:`serve` (database already migrated)."""
+    from quadlab.service import simulation
+
     die_with_parent()
     static = os.environ.get(_ENV_STATIC)
-    return create_app(os.environ[_ENV_URL], static_dir=Path(static) if static else None, migrate=False)
+    app = create_app(os.environ[_ENV_URL], static_dir=Path(static) if static else None, migrate=False)
+    simulation.pool_of(app.state.ops)  # start the simulation processes now, not at the first request
+    return app
