@@ -191,6 +191,21 @@ def test_unstorable_step_json_is_422_and_nothing_is_stored(make_client, body):
     assert c.get(s.url("/events"), headers=s.headers).json() == []
 
 
+def test_a_lone_surrogate_anywhere_is_422_before_any_handler(make_client):
+    c = make_client()
+    for path, body in (("/api/classes", '{"name": "\\ud800班", "teacher_name": "王"}'),
+                       ("/api/attempts", '{"student_name": "张\\udfff", "student_number": "1"}'),
+                       ("/api/designs", '{"frame": {"material": "\\ud83d"}}')):
+        r = c.post(path, content=body, headers={"content-type": "application/json"})
+        assert r.status_code == 422, (path, r.text)
+        assert r.json()["errors"][0]["code"] == "E_UNICODE"
+    assert count(c, Design) == 0
+    # a valid pair (😀) and an escaped backslash before "u" are fine
+    r = c.post("/api/attempts", content='{"student_name": "\\ud83d\\ude00 \\\\ud800", "student_number": "1"}',
+               headers={"content-type": "application/json"})
+    assert r.status_code == 201 and r.json()["student_name"] == "😀 \\ud800"
+
+
 def test_very_deep_json_is_refused_not_500(make_client):
     c = make_client()
     s = Student(c)

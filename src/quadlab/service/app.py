@@ -109,6 +109,7 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
                   openapi_url="/api/openapi.json", docs_url="/api/docs" if ops.api_docs else None, redoc_url=None)
     app.state.ops = ops
     app.state.rate_limiter = RateLimiter(ops)
+    app.add_middleware(budgets.UnicodeGuard)
     app.add_middleware(budgets.BodyLimit, limit=ops.max_body_bytes)
     app.add_middleware(SecurityHeaders, config=ops)
     app.add_exception_handler(budgets.BodyTooLarge, budgets.body_too_large)

@@ -6,6 +6,7 @@ All bounds come from :class:`quadlab.service.config.OpsConfig` (environment vari
 from __future__ import annotations
 
 import math
+import re
 from collections.abc import Awaitable, Callable
 from typing import Annotated, Any
 
@@ -125,6 +126,83 @@ class BodyLimit:
                     "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(body)).encode()),
                                 (b"connection", b"close")]})
         await send({"type": "http.response.body", "body": body})
+
+
+# --- lone surrogates in any JSON body -------------------------------------------------------------
+
+_SURROGATE_ESCAPE = re.compile(rb"(\\+)u([dD][89a-fA-F][0-9a-fA-F]{2})")
+
+
+def lone_surrogate(body: bytes) -> int | None:
+    """Offset of the first ``\\uD800``–``\\uDFFF`` escape in JSON text that is not half of a valid
+    pair (a high surrogate followed at once by a low one), or None. An escaped backslash before the
+    ``u`` (an even run of backslashes) is literal text, not an escape."""
+    if b"\\u" not in body and b"\\U" not in body:
+        return None
+    pending_high: tuple[int, int] | None = None  # (offset, end) of a high surrogate awaiting its low half
+    for m in _SURROGATE_ESCAPE.finditer(body):
+        if len(m.group(1)) % 2 == 0:
+            continue
+        start = m.start() + len(m.group(1)) - 1
+        code = int(m.group(2), 16)
+        if pending_high is not None:
+            if code >= 0xDC00 and start == pending_high[1]:
+                pending_high = None
+                continue
+            return pending_high[0]
+        if code < 0xDC00:
+            pending_high = (start, m.end())
+        else:
+            return start
+    return pending_high[0] if pending_high is not None else None
+
+
+class UnicodeGuard:
+    """ASGI middleware: a JSON body holding a lone surrogate escape (not valid Unicode: it cannot be
+    stored in PostgreSQL or encoded as UTF-8) is 422 ``E_UNICODE`` before any handler runs. The body
+    is already bounded by :class:`BodyLimit`, so buffering it here costs at most that limit."""
+
+    def __init__(self, app: Callable[..., Awaitable[None]]) -> None:
+        self.app = app
+
+    async def __call__(self, scope, receive, send) -> None:
+        if scope["type"] != "http" or scope["method"] not in ("POST", "PUT", "PATCH"):
+            await self.app(scope, receive, send)
+            return
+        chunks, more = [], True
+        while more:
+            message = await receive()
+            if message["type"] != "http.request":
+                await self.app(scope, _replay([message]), send)
+                return
+            chunks.append(message.get("body", b""))
+            more = message.get("more_body", False)
+        body = b"".join(chunks)
+        at = lone_surrogate(body)
+        if at is not None:
+            shown = body[at:at + 6].decode("ascii", "replace")
+            payload = orjson.dumps({"errors": [{
+                "code": "E_UNICODE", "field": "",
+                "message": f"请求体在第 {at} 字节处含有孤立的 UTF-16 代理项 {shown}，不是有效的 Unicode 文本。",
+                "message_en": f"the request body holds a lone UTF-16 surrogate {shown} at byte {at}: not valid Unicode."}]})
+            await send({"type": "http.response.start", "status": 422,
+                        "headers": [(b"content-type", b"application/json"), (b"content-length", str(len(payload)).encode())]})
+            await send({"type": "http.response.body", "body": payload})
+            return
+        await self.app(scope, _replay([{"type": "http.request", "body": body, "more_body": False}], receive), send)
+
+
+def _replay(messages: list[dict], then=None):
+    queue = list(messages)
+
+    async def receive():
+        if queue:
+            return queue.pop(0)
+        if then is not None:
+            return await then()
+        return {"type": "http.disconnect"}
+
+    return receive
 
 
 # --- the simulation -------------------------------------------------------------------------------
