@@ -64,11 +64,12 @@ def _validation_error(_request: Request, exc: RequestValidationError) -> JSONRes
         missing = e.get("type") == "missing"
         shown = budgets.short(value)  # a short prefix: a 50 MB value is never echoed
         kind = e.get("type", "")
+        msg = e.get("msg", "")
+        msg = msg if len(msg) <= 300 else msg[:300] + "…"
         code = "E_RANGE" if kind.startswith(("greater", "less", "string_too")) else "E_TYPE"
         errors.append({"code": code, "field": field,
                        "message": f"字段 {field or '(请求体)'} = {'缺失' if missing else shown}：{_zh(e)}。",
-                       "message_en": f"field {field or '(body)'} = {'missing' if missing else shown}: "
-                                     f"{budgets.short(e.get('msg', ''), 300)[1:-1] if len(e.get('msg', '')) > 300 else e.get('msg')}."})
+                       "message_en": f"field {field or '(body)'} = {'missing' if missing else shown}: {msg}."})
     return JSONResponse({"errors": errors}, status_code=422)
 
 
