@@ -74,7 +74,8 @@ def _validation_error(_request: Request, exc: RequestValidationError) -> JSONRes
 
 
 def _api_error(_request: Request, exc: ApiError) -> JSONResponse:
-    return JSONResponse(exc.body(), status_code=exc.status, headers=getattr(exc, "headers", None))
+    retry = exc.error.get("retry_after")
+    return JSONResponse(exc.body(), status_code=exc.status, headers={"Retry-After": str(retry)} if retry else None)
 
 
 def _http_error(_request: Request, exc: StarletteHTTPException) -> JSONResponse:

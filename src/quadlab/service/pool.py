@@ -210,8 +210,7 @@ def busy(wait_s: float, capacity: int) -> ApiError:
     retry = max(1, int(round(wait_s)) or 1)
     err = ApiError(503, "E_BUSY", f"仿真队列已满（{capacity} 个在等待），请约 {retry} 秒后重试。",
                    f"the simulation queue is full ({capacity} waiting); try again in about {retry} s.",
-                   retry_after_s=retry)
-    err.headers = {"Retry-After": str(retry)}
+                   retry_after=retry)
     return err
 
 

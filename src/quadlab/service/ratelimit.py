@@ -50,8 +50,7 @@ class RateLimiter:
                        f"来自你的网络地址的{zh}请求过多（上限 {rule.amount} 次 / {rule.multiples} {rule.GRANULARITY.name}），"
                        f"请 {retry} 秒后再试。",
                        f"too many {en} from your network address (limit {rule.amount} per {rule.multiples} "
-                       f"{rule.GRANULARITY.name}); try again in {retry} s.", retry_after_s=retry)
-        err.headers = {"Retry-After": str(retry)}
+                       f"{rule.GRANULARITY.name}); try again in {retry} s.", retry_after=retry)
         raise err
 
 
