@@ -67,7 +67,7 @@ class OpsConfig:
     max_json_depth: int = 32
     max_step_json_bytes: int = 64 * 1024
     sim_workers: int = field(default_factory=default_sim_workers)
-    sim_queue: int = 0  # 0: 4 × sim_workers
+    sim_queue: int = 0  # 0: 8 × sim_workers
     sim_timeout_s: float = 30.0
     rate_limit: bool = True
     rate_limit_storage: str = "memory://"
@@ -81,7 +81,7 @@ class OpsConfig:
     @property
     def queue_capacity(self) -> int:
         """Simulations waiting (not running) before a new one is refused with 503."""
-        return self.sim_queue or 4 * self.sim_workers
+        return self.sim_queue or 8 * self.sim_workers
 
     @classmethod
     def from_environment(cls) -> OpsConfig:

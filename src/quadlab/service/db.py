@@ -18,21 +18,31 @@ def _make_sqlite_dir(database_url: str) -> None:
         Path(path).parent.mkdir(parents=True, exist_ok=True)
 
 
+# Connections per web process (up to 40): a burst waits on the database, not on SQLAlchemy's
+# default 5 + 10 and its 30-s pool timeout followed by a 500 (issue 7's load test).
+POOL_SIZE, POOL_OVERFLOW = 20, 20
+
+
 def make_engine(database_url: str) -> Engine:
-    """An engine for ``database_url``; SQLite gets foreign keys, a busy timeout and full fsync."""
+    """An engine for ``database_url``; SQLite gets foreign keys, a busy timeout, write-ahead logging
+    and full fsync (one fsync of the log per commit: durable, and readers never wait for a writer)."""
     if database_url.startswith("sqlite"):
         _make_sqlite_dir(database_url)
-        engine = create_engine(database_url, connect_args={"check_same_thread": False, "timeout": 30})
+        engine = create_engine(database_url, connect_args={"check_same_thread": False, "timeout": 30},
+                               **({} if ":memory:" in database_url else
+                                  {"pool_size": POOL_SIZE, "max_overflow": POOL_OVERFLOW, "pool_timeout": 60}))
 
         @event.listens_for(engine, "connect")
         def _sqlite_pragmas(dbapi_connection, _record):  # pragma: no cover - trivial
             cur = dbapi_connection.cursor()
             cur.execute("PRAGMA foreign_keys=ON")
+            cur.execute("PRAGMA journal_mode=WAL")
             cur.execute("PRAGMA synchronous=FULL")
             cur.close()
 
         return engine
-    return create_engine(database_url, pool_pre_ping=True)
+    return create_engine(database_url, pool_pre_ping=True, pool_size=POOL_SIZE, max_overflow=POOL_OVERFLOW,
+                         pool_timeout=60)
 
 
 def make_sessionmaker(engine: Engine) -> sessionmaker[Session]:

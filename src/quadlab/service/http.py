@@ -39,6 +39,7 @@ class SecurityHeaders:
 
     def __init__(self, app, config: OpsConfig) -> None:
         self.app = app
+        self.threads_set = False
         self.headers = [
             (b"content-security-policy", content_security_policy(config.frame_ancestors).encode()),
             (b"x-content-type-options", b"nosniff"),
@@ -54,6 +55,11 @@ class SecurityHeaders:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
+        if not self.threads_set:  # in the event loop: request threads (anyio's default is 40)
+            import anyio.to_thread
+
+            anyio.to_thread.current_default_thread_limiter().total_tokens = REQUEST_THREADS
+            self.threads_set = True
         head = scope["method"] == "HEAD"
         if head:
             scope = {**scope, "method": "GET"}
@@ -75,6 +81,9 @@ class SecurityHeaders:
 
 
 ENCODINGS = (("br", ".br"), ("gzip", ".gz"))
+# Threads for synchronous handlers: a recorded run or an answer key waiting in the simulation queue
+# holds one, so there must be room for the whole queue plus the light requests beside it.
+REQUEST_THREADS = 100
 
 
 def static_file(path: Path, accept_encoding: str, cache_control: str) -> FileResponse:
