@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from quadlab.service.budgets import BoundedJson
+
 
 class _Body(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -324,8 +326,8 @@ class AttemptCreated(AttemptState):
 
 
 class StepSave(_Body):
-    inputs: dict[str, Any] = Field(default_factory=dict)
-    result: dict[str, Any] | None = Field(default=None, description="the client's result; kept as client_result")
+    inputs: BoundedJson = Field(default_factory=dict)
+    result: BoundedJson | None = Field(default=None, description="the client's result; kept as client_result")
     started_at: datetime | None = None
 
 
