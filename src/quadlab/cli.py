@@ -490,6 +490,210 @@ def _cmd_serve(args: argparse.Namespace) -> int:
     return 0
 
 
+# ------------------------------------------------------------------------------------------------
+# quadlab explore / quadlab sweep (issue 10: design explorer)
+# ------------------------------------------------------------------------------------------------
+
+_EXPLORE_TEXT = {
+    "title": ("quadlab 布局排名：本设计的全部仪器布局", "quadlab layout ranking: every instrument layout of the design"),
+    "layouts": ("布局", "layouts"),
+    "distinct": ("物理上不同（仪器总质量与一阶矩不同）", "physically distinct (instrument mass and first moment)"),
+    "completed": ("完成", "completed"),
+    "fell": ("跌倒", "fell"),
+    "unreachable": ("不可达", "unreachable"),
+    "rank": ("名次", "rank"),
+    "count": ("等价数", "count"),
+    "s_bar": ("s̄", "s̄"),
+    "points": ("稳定分", "points"),
+    "result": ("结果", "result"),
+    "layout": ("布局（格:仪器）", "layout (cell:instrument)"),
+    "own": ("本设计的布局", "this design's layout"),
+    "of": ("共", "of"),
+    "shown": ("显示前", "showing the top"),
+    "sweep": ("quadlab 灵敏度扫描：逐个改变一个输入", "quadlab sensitivity sweep: one input at a time"),
+    "value": ("取值", "value"),
+    "first_exit": ("首次失稳", "first exit"),
+    "invalid": ("输入无效", "invalid input"),
+}
+_DEFAULT_SWEEP = {"slope_deg": [0, 5, 10, 15, 20, 25, 30], "gravity.g_mps2": [1.62, 3.721, 9.80665],
+                  "gait.T_su_s": [2, 5, 10, 20], "gait.T_sw_s": [2, 5, 10, 20]}
+
+
+def _xt(key: str, lang: str) -> str:
+    zh, en = _EXPLORE_TEXT[key]
+    return zh if lang == "zh" else en
+
+
+def _instrument_name(key: str, lang: str) -> str:
+    from quadlab.engine.catalog import INSTRUMENTS
+
+    return INSTRUMENTS[key][2] if lang == "zh" else INSTRUMENTS[key][3]
+
+
+def _layout_text(layout: dict, lang: str) -> str:
+    return " ".join(f"{cell}:{_instrument_name(name, lang)}" for cell, name in layout.items())
+
+
+def _outcome_text(row: dict, lang: str) -> str:
+    if row["status"] == "completed":
+        return _xt("completed", lang)
+    if row["status"] == "fell":
+        fe = row["first_exit"]
+        return f"{_xt('fell', lang)} {_t('at', lang)} t = {_p(fe['t_s'])} s {fe['phase_label']} ({_t(fe['reason'], lang)})"
+    u = row["unreachable"]
+    return f"{_xt('unreachable', lang)} {_t('at', lang)} t = {_p(u['t_s'])} s ({_t(u['reason'], lang)})"
+
+
+def _read_document(name: str) -> Any:
+    text = _read(name)
+    try:
+        return parse_json(text)
+    except ValueError as exc:
+        where = "standard input" if name == "-" else repr(name)
+        raise _Fail(f"quadlab: {where}: {exc}") from None
+
+
+def explore_text(doc: dict, rows: list[dict], top: int, lang: str = "zh") -> str:
+    """The readable ranking of ``quadlab explore``: counts, the top rows and the design's own layout."""
+    total = sum(r["count"] for r in rows)
+    by_status = {k: sum(r["count"] for r in rows if r["status"] == k) for k in ("completed", "fell", "unreachable")}
+    lines = [_xt("title", lang), "",
+             f"{_xt('layouts', lang)}: {total}; {_xt('distinct', lang)}: {len(rows)}",
+             "; ".join(f"{_xt(k, lang)} {v}" for k, v in by_status.items() if v), "",
+             f"{_xt('shown', lang)} {min(top, len(rows))} / {len(rows)}"]
+    head = [_xt("rank", lang), _xt("count", lang), _xt("s_bar", lang), _xt("points", lang),
+            _xt("layout", lang), _xt("result", lang)]
+    table = [head] + [[str(r["rank"]), str(r["count"]), _g(r["s_bar"]), _g(r["stability_points"]),
+                       _layout_text(r["layout"], lang), _outcome_text(r, lang)] for r in rows[:top]]
+    widths = [max(_width(row[i]) for row in table) for i in range(len(head))]
+    for row in table:
+        lines.append("  ".join(c + " " * (w - _width(c)) for c, w in zip(row, widths)).rstrip())
+    layout = doc.get("layout") if isinstance(doc, dict) else None
+    own = next((r for r in rows if layout in r["layouts"]), None)
+    if own is not None:
+        lines += ["", f"{_xt('own', lang)}: {_layout_text(layout, lang)} — {_xt('rank', lang)} {own['rank']} "
+                      f"{_xt('of', lang)} {len(rows)}; s̄ = {_g(own['s_bar'])}; {_outcome_text(own, lang)}"]
+    return "\n".join(lines) + "\n"
+
+
+EXPLORE_CSV_HEADER = ("rank", "count", "status", "s_bar", "stability_points", "exit_t_s", "exit_phase_label",
+                      "exit_reason", "exit_margin_mm", "mass_instruments_kg", "frame_com_x_mm",
+                      "frame_com_y_mm", "layout", "layouts")
+
+
+def explore_csv(rows: list[dict]) -> str:
+    """One CSV line per distinct layout; a layout is written ``cell=instrument`` joined by spaces,
+    the equal layouts of a row joined by ``;``; empty cells are null values."""
+    def cell(x: Any) -> str:
+        return "" if x is None else (repr(x) if isinstance(x, float) else str(x))
+
+    def lay(layout: dict) -> str:
+        return " ".join(f"{c}={n}" for c, n in layout.items())
+
+    out = [",".join(EXPLORE_CSV_HEADER)]
+    for r in rows:
+        fe = r["first_exit"] or {}
+        out.append(",".join([
+            cell(r["rank"]), cell(r["count"]), r["status"], cell(r["s_bar"]), cell(r["stability_points"]),
+            cell(fe.get("t_s")), cell(fe.get("phase_label")), cell(fe.get("reason")), cell(fe.get("margin_mm")),
+            cell(r["mass_instruments_kg"]), cell(r["frame_com_F_mm"][0]), cell(r["frame_com_F_mm"][1]),
+            lay(r["layout"]), ";".join(lay(x) for x in r["layouts"])]))
+    return "\n".join(out) + "\n"
+
+
+def _cmd_explore(args: argparse.Namespace) -> int:
+    from quadlab.engine.explore import InvalidDesign, explore_layouts
+
+    doc = _read_document(args.file)
+    if args.top is not None and args.top < 1:
+        raise _Fail(f"quadlab: --top must be at least 1, got {args.top}")
+    try:
+        rows = _with_progress(lambda: explore_layouts(doc))
+    except InvalidDesign as exc:
+        sys.stderr.write(_error_lines(exc.errors))
+        return 2
+    if args.csv:
+        sys.stdout.write(explore_csv(rows if args.top is None else rows[:args.top]))
+    else:
+        sys.stdout.write(explore_text(doc, rows, args.top or 10, args.lang))
+    sys.stdout.flush()
+    return 0
+
+
+def _over(items: list[str] | None) -> dict[str, list]:
+    """``--over KEY=V1,V2,…`` → {KEY: [V1, V2, …]} (numbers)."""
+    if not items:
+        return dict(_DEFAULT_SWEEP)
+    over: dict[str, list] = {}
+    for item in items:
+        key, sep, values = item.partition("=")
+        try:
+            if not sep or not values:
+                raise ValueError
+            over[key.strip()] = [float(v) if "." in v or "e" in v.lower() else int(v) for v in values.split(",")]
+        except ValueError:
+            raise _Fail(f"quadlab: --over wants KEY=V1,V2,… with numbers, got {item!r}") from None
+    return over
+
+
+def sweep_text(result: dict[str, list[dict]], lang: str = "zh") -> str:
+    """The readable table of ``quadlab sweep``: for each input, s̄ and the first fall per value."""
+    lines = [_xt("sweep", lang)]
+    for key, points in result.items():
+        lines += ["", key]
+        table = [[_xt("value", lang), _xt("s_bar", lang), _xt("points", lang), _xt("result", lang)]]
+        for pt in points:
+            if pt["status"] == "invalid_input":
+                msg = pt["errors"][0]["message" if lang == "zh" else "message_en"]
+                table.append([_p(pt["value"]), "—", "—", f"{_xt('invalid', lang)}: {msg}"])
+            else:
+                table.append([_p(pt["value"]), _g(pt["s_bar"]), _g(pt["stability_points"]), _outcome_text(pt, lang)])
+        widths = [max(_width(row[i]) for row in table) for i in range(4)]
+        for row in table:
+            lines.append("  " + "  ".join(c + " " * (w - _width(c)) for c, w in zip(row, widths)).rstrip())
+    return "\n".join(lines) + "\n"
+
+
+def _cmd_sweep(args: argparse.Namespace) -> int:
+    from quadlab.engine.explore import InvalidDesign, sweep
+
+    doc = _read_document(args.file)
+    over = _over(args.over)
+    try:
+        result = _with_progress(lambda: sweep(doc, over))
+    except InvalidDesign as exc:
+        sys.stderr.write(_error_lines(exc.errors))
+        return 2
+    except ValueError as exc:
+        raise _Fail(f"quadlab: {exc}") from None
+    if args.json:
+        sys.stdout.buffer.write(_dumps(result) + b"\n")
+    else:
+        sys.stdout.write(sweep_text(result, args.lang))
+    sys.stdout.flush()
+    return 0
+
+
+def _add_explore_parsers(sub: Any) -> None:
+    ex = sub.add_parser("explore", help="rank every instrument layout of a design by s̄",
+                        description="Rank all 35,280 instrument layouts of the design's other inputs by s̄ "
+                                    "(equal layouts once, with their count).")
+    ex.add_argument("file", metavar="FILE", help="input document (JSON); '-' reads standard input")
+    ex.add_argument("--top", type=int, default=None, metavar="N", help="rows to show (default 10; with --csv: all)")
+    ex.add_argument("--csv", action="store_true", help="print the ranking as CSV (one line per distinct layout)")
+    ex.add_argument("--lang", choices=("zh", "en"), default="zh", help="language (default: zh, zh-CN)")
+    ex.set_defaults(func=_cmd_explore)
+    sw = sub.add_parser("sweep", help="s̄ and the first fall against slope, g and gait timing",
+                        description="Vary one input at a time and report s̄ and the first fall.")
+    sw.add_argument("file", metavar="FILE", help="input document (JSON); '-' reads standard input")
+    sw.add_argument("--over", action="append", metavar="KEY=V1,V2,…",
+                    help="an input path and its values, e.g. slope_deg=0,10,20 or gravity.g_mps2=1.62,9.8 "
+                         "(repeatable; default: slope_deg, gravity.g_mps2, gait.T_su_s, gait.T_sw_s)")
+    sw.add_argument("--json", action="store_true", help="print the sweep as JSON")
+    sw.add_argument("--lang", choices=("zh", "en"), default="zh", help="language (default: zh, zh-CN)")
+    sw.set_defaults(func=_cmd_sweep)
+
+
 def _parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="quadlab",
@@ -521,6 +725,7 @@ def _parser() -> argparse.ArgumentParser:
     sv.add_argument("--workers", type=int, default=min(2, os.cpu_count() or 1),
                     help="server processes (default: 2, or 1 on a one-core machine); the engine is CPU-bound")
     sv.set_defaults(func=_cmd_serve)
+    _add_explore_parsers(sub)
     return p
 
 
