@@ -8,7 +8,7 @@ from fastapi import APIRouter, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 import quadlab
-from quadlab.service import schemas, services
+from quadlab.service import columns, schemas, services
 from quadlab.service.deps import OwnedAttempt, SessionDep, TeacherToken
 from quadlab.service.errors import ApiError
 
@@ -16,11 +16,16 @@ router = APIRouter(prefix="/api")
 
 JSON = "application/json"
 ERRORS = {"model": schemas.ApiErrors}
-RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}}}}
+COMPACT = {columns.MEDIA_TYPE: {"schema": {"type": "string", "format": "binary", "description":
+                                           "the compact plot view (docs/api.md), sent for Accept: "
+                                           + columns.MEDIA_TYPE}}}
+RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}},
+                          **COMPACT}}
 
 
-def _json(document: Any, status: int = 200) -> Response:
-    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON)
+def _json(document: Any, status: int = 200, vary: bool = False) -> Response:
+    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON,
+                    headers={"Vary": "Accept"} if vary else None)
 
 
 def _parse_document(raw: bytes) -> Any:
@@ -44,7 +49,10 @@ def health() -> dict[str, str]:
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def create_simulation(request: Request) -> Response:
-    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid)."""
+    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
+
+    ``Accept: application/vnd.quadlab.columns`` returns the compact plot view (docs/api.md) instead.
+    """
     raw = await request.body()
     try:
         doc = _parse_document(raw)
@@ -52,7 +60,16 @@ async def create_simulation(request: Request) -> Response:
         return _json({"schema_version": "1.1", "status": "invalid_input",
                       "errors": [{k: exc.error[k] for k in ("code", "field", "message", "message_en")}]}, 422)
     result = await run_in_threadpool(quadlab.simulate, doc)
-    return _json(result, 422 if result.get("status") == "invalid_input" else 200)
+    if result.get("status") == "invalid_input":
+        return _json(result, 422)
+    if columns.accepts(request.headers.get("accept")):
+        return _compact(result, ("timeseries",))
+    return _json(result, 200, vary=True)
+
+
+def _compact(body: dict[str, Any], timeseries_at: tuple[str, ...]) -> Response:
+    return Response(content=columns.encode(body, timeseries_at), media_type=columns.MEDIA_TYPE,
+                    headers={"Vary": "Accept"})
 
 
 # --- classes -------------------------------------------------------------------------------------
@@ -111,12 +128,21 @@ def save_step(number: int, body: schemas.StepSave, attempt: OwnedAttempt, sessio
 
 
 @router.post("/attempts/{attempt_id}/runs", tags=["attempts"],
-             responses={200: {"model": schemas.RunResponse}, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
-def run_attempt(attempt: OwnedAttempt, session: SessionDep, body: schemas.RunRequest | None = None) -> Response:
-    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3."""
+             responses={200: {"model": schemas.RunResponse, "content": COMPACT}, 403: ERRORS, 404: ERRORS,
+                        409: ERRORS, 422: ERRORS})
+def run_attempt(attempt: OwnedAttempt, session: SessionDep, request: Request,
+                body: schemas.RunRequest | None = None) -> Response:
+    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3.
+
+    ``Accept: application/vnd.quadlab.columns`` returns the same response as the compact plot view.
+    """
     run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride)
+    if columns.accepts(request.headers.get("accept")):
+        return _compact({"run": services.run_view(run), "return_to": attempt.return_to, "result": result},
+                        ("result", "timeseries"))
     head = orjson.dumps({"run": services.run_view(run), "return_to": attempt.return_to})
-    return Response(content=head[:-1] + b',"result":' + quadlab.dumps(result) + b"}", media_type=JSON)
+    return Response(content=head[:-1] + b',"result":' + quadlab.dumps(result) + b"}", media_type=JSON,
+                    headers={"Vary": "Accept"})
 
 
 @router.get("/attempts/{attempt_id}/questions", response_model=list[schemas.QuestionView], tags=["questions"],

@@ -12,6 +12,7 @@ from starlette.exceptions import HTTPException as StarletteHTTPException
 import quadlab
 from quadlab.service import db
 from quadlab.service.api import router
+from quadlab.service.explorer import router as explorer_router
 from quadlab.service.errors import ApiError
 
 DEFAULT_STATIC_DIR = Path(__file__).resolve().parents[3] / "web" / "dist"
@@ -100,6 +101,7 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
     app.add_exception_handler(RequestValidationError, _validation_error)
     app.add_exception_handler(StarletteHTTPException, _http_error)
     app.include_router(router)
+    app.include_router(explorer_router)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
 

@@ -58,6 +58,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/attempts/{attempt_id}/explorer": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Attempt Explorer
+         * @description Where the attempt's layout ranks among all layouts of its design; 409 until it is finished.
+         */
+        get: operations["attempt_explorer_api_attempts__attempt_id__explorer_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/attempts/{attempt_id}/finish": {
         parameters: {
             query?: never;
@@ -127,6 +147,8 @@ export interface paths {
         /**
          * Run Attempt
          * @description Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3.
+         *
+         *     ``Accept: application/vnd.quadlab.columns`` returns the same response as the compact plot view.
          */
         post: operations["run_attempt_api_attempts__attempt_id__runs_post"];
         delete?: never;
@@ -186,6 +208,26 @@ export interface paths {
         put?: never;
         /** Create Class */
         post: operations["create_class_api_classes_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/classes/{code}/explorer": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Class Explorer
+         * @description The explorer for a design of the class (teacher token), at any time.
+         */
+        post: operations["class_explorer_api_classes__code__explorer_post"];
         delete?: never;
         options?: never;
         head?: never;
@@ -275,6 +317,8 @@ export interface paths {
         /**
          * Create Simulation
          * @description SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
+         *
+         *     ``Accept: application/vnd.quadlab.columns`` returns the compact plot view (docs/api.md) instead.
          */
         post: operations["create_simulation_api_simulations_post"];
         delete?: never;
@@ -965,6 +1009,61 @@ export interface operations {
             };
         };
     };
+    attempt_explorer_api_attempts__attempt_id__explorer_get: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description the attempt token */
+                "x-attempt-token"?: string | null;
+            };
+            path: {
+                attempt_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Conflict */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
     finish_attempt_api_attempts__attempt_id__finish_post: {
         parameters: {
             query?: never;
@@ -1169,6 +1268,7 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["RunResponse"];
+                    "application/vnd.quadlab.columns": string;
                 };
             };
             /** @description Forbidden */
@@ -1370,6 +1470,56 @@ export interface operations {
             };
         };
     };
+    class_explorer_api_classes__code__explorer_post: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description the class's teacher token */
+                "X-Teacher-Token"?: string | null;
+            };
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": Record<string, never>;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+        };
+    };
     class_results_api_classes__code__results_get: {
         parameters: {
             query?: never;
@@ -1535,6 +1685,7 @@ export interface operations {
                 };
                 content: {
                     "application/json": Record<string, never>;
+                    "application/vnd.quadlab.columns": string;
                 };
             };
             /** @description Unprocessable Entity */
