@@ -1,6 +1,7 @@
 // The one place the front end talks to the service (JSON API under /api), through the client
 // generated from the OpenAPI schema.
 import { ApiError, http, toError, unwrap, type Schemas } from "./client";
+import { ACCEPT_COLUMNS, readBody } from "./columns";
 import type { InputDocument } from "../model/document";
 import type { ResultDoc } from "../model/result";
 import type { FieldError } from "../model/validate";
@@ -18,14 +19,21 @@ export interface AttemptInfo {
 
 const hdr = (a: AttemptInfo) => ({ "x-attempt-token": a.token });
 
-/** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
+/**
+ * POST /api/simulations: the result document, or the field errors of an invalid input (422).
+ * Asks for the compact plot view (docs/api.md; `extensions.timeseries` is not sent).
+ */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/simulations", { body: doc as unknown as Record<string, never> });
+  const { data, error, response } = await http.POST("/api/simulations", {
+    body: doc as unknown as Record<string, never>,
+    headers: { Accept: ACCEPT_COLUMNS },
+    parseAs: "arrayBuffer",
+  });
   if (response.status === 422 && error && "errors" in (error as object)) {
     return { errors: (error as { errors: FieldError[] }).errors };
   }
   if (!response.ok || !data) throw toError(response.status, error);
-  return { result: data as unknown as ResultDoc };
+  return { result: readBody<ResultDoc>(data as unknown as ArrayBuffer, response) };
 }
 
 export async function createAttempt(body: Schemas["AttemptCreate"]): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
@@ -47,18 +55,20 @@ export const saveStep = (a: AttemptInfo, number: number, inputs: Record<string, 
     }),
   );
 
-/** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run). */
+/** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run), compact view. */
 export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunResponse | { errors: FieldError[] }> {
   const { data, error, response } = await http.POST("/api/attempts/{attempt_id}/runs", {
     params: { path: { attempt_id: a.id }, header: hdr(a) },
     body: { timeseries_stride: stride },
+    headers: { Accept: ACCEPT_COLUMNS },
+    parseAs: "arrayBuffer",
   });
   if (response.status === 422 && error && "errors" in (error as object)) {
     const errs = (error as { errors: FieldError[] }).errors;
     if (errs.every((e) => e.field)) return { errors: errs };
   }
   if (!response.ok || !data) throw toError(response.status, error);
-  return data as unknown as RunResponse;
+  return readBody<RunResponse>(data as unknown as ArrayBuffer, response);
 }
 
 export const listQuestions = (a: AttemptInfo) =>

@@ -6,6 +6,7 @@ import RichText from "../components/common/RichText.vue";
 import WalkSlot from "../components/common/WalkSlot.vue";
 import CompareGravity from "../components/steps/CompareGravity.vue";
 import SharePanel from "../components/steps/SharePanel.vue";
+import ExplorerLink from "../components/explorer/ExplorerLink.vue";
 import { statusKey } from "../model/result";
 import { useI18n } from "vue-i18n";
 import { finish, quizPoints, state } from "../stores/experiment";
@@ -37,6 +38,7 @@ const total = computed(() => state.finished?.grade ?? null);
       </table>
       <button v-if="state.attempt && !state.finished" type="button" class="primary" data-testid="btn-finish" @click="finish">{{ $t("result.finish") }}</button>
       <p v-if="state.finished" data-testid="finished">{{ $t("result.finished") }}</p>
+      <ExplorerLink v-if="state.finished && state.attempt" :attempt="state.attempt" />
     </template>
     <h3>{{ $t("report.answers") }}</h3>
     <table class="answers" data-testid="answers-table">
