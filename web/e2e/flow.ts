@@ -4,6 +4,7 @@ import { mkdirSync } from "node:fs";
 import { dirname, join } from "node:path";
 import { fileURLToPath } from "node:url";
 import { expect, type Page, type Response } from "@playwright/test";
+import { COLUMNS_MEDIA_TYPE, decodeColumns } from "../src/api/columns";
 
 export const ARTIFACTS = join(dirname(fileURLToPath(import.meta.url)), "..", "..", "artifacts", "e2e");
 mkdirSync(ARTIFACTS, { recursive: true });
@@ -53,9 +54,10 @@ export function recordApi(page: Page): { log: Seen[]; settle: () => Promise<void
     if (!new URL(r.url()).pathname.startsWith("/api/")) return;
     const entry: Seen = { seq: seq++, url: r.url(), method: r.request().method(), status: r.status(), body: "" };
     log.push(entry);
+    // the compact plot view (docs/api.md) is logged as the JSON body it stands for
+    const compact = (r.headers()["content-type"] ?? "").startsWith(COLUMNS_MEDIA_TYPE);
     pending.push(
-      r
-        .text()
+      (compact ? r.body().then((b) => JSON.stringify(decodeColumns(b.buffer.slice(b.byteOffset, b.byteOffset + b.byteLength) as ArrayBuffer))) : r.text())
         .then((t) => {
           entry.body = t;
         })

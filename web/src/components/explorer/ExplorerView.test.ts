@@ -34,6 +34,7 @@ describe("ExplorerView", () => {
     expect(filled).toEqual(want);
     expect(best[0].text()).toContain(`s̄ ${view.best[0].s_bar!.toFixed(4)}`);
     expect(options).toHaveLength(1 + Object.keys(view.sweeps).length); // distribution + one per sweep
+    expect(JSON.stringify(options)).not.toContain("sweepKeys"); // every sweep has its title
     w.unmount();
   });
 
@@ -55,5 +56,14 @@ describe("ExplorerView", () => {
     expect(w.get('[data-testid="explorer-error"]').text()).toContain("实验提交结束后才能查看布局排名");
     vi.unstubAllGlobals();
     w.unmount();
+  });
+});
+
+describe("explorer messages", () => {
+  it("have the same keys in both locales and a title for every sweep of the server", () => {
+    const keys = (o: object, p = ""): string[] =>
+      Object.entries(o).flatMap(([k, v]) => (typeof v === "object" ? keys(v, `${p}${k}.`) : [`${p}${k}`]));
+    expect(keys(messages.en).sort()).toEqual(keys(messages["zh-CN"]).sort());
+    for (const key of Object.keys(view.sweeps)) expect(messages.en.sweepKeys).toHaveProperty(key.replace(/\./g, "_"));
   });
 });

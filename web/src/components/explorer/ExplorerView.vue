@@ -68,7 +68,7 @@ function draw(): void {
     const c = echarts.init(el);
     c.setOption({
       animation: false,
-      title: { text: t(`sweepKeys.${key}`), textStyle: { fontSize: 12 }, left: "center" },
+      title: { text: t(`sweepKeys.${key.replace(/\./g, "_")}`), textStyle: { fontSize: 12 }, left: "center" },
       grid: { left: 46, right: 12, top: 30, bottom: 28 },
       tooltip: { trigger: "axis" },
       xAxis: { type: "value", min: "dataMin", max: "dataMax" },
@@ -109,7 +109,7 @@ onBeforeUnmount(() => charts.splice(0).forEach((c) => c.dispose()));
       <p v-else-if="own && own.first_exit" class="own" data-testid="explorer-own" :data-rank="own.rank">
         {{ t("ownFell", { phase: own.first_exit.phase_label, t: n(own.first_exit.t_s), rank: own.rank, distinct: data.distinct }) }}
       </p>
-      <h4>{{ t("best") }}</h4>
+      <h4>{{ t("best") }} <small class="front">{{ t("front") }}</small></h4>
       <div class="best" data-testid="explorer-best">
         <figure v-for="row in data.best" :key="row.rank" class="layout" :data-testid="`explorer-best-${row.rank}`">
           <div class="grid">
@@ -134,6 +134,7 @@ onBeforeUnmount(() => charts.splice(0).forEach((c) => c.dispose()));
 <style scoped>
 .explorer { margin-top: 1.5rem; }
 .own { font-weight: 600; }
+.front { font-weight: 400; color: #475569; }
 .best { display: flex; flex-wrap: wrap; gap: 0.8rem; }
 .layout { margin: 0; text-align: center; font-size: 0.8rem; }
 .grid { display: grid; grid-template-columns: repeat(3, 2rem); grid-template-rows: repeat(3, 2rem); gap: 2px;

@@ -1,4 +1,5 @@
-// Messages of the explorer page (component-local, both locales with the same keys).
+// Messages of the explorer page (component-local, both locales with the same keys; a sweep key's
+// dots are underscores here: vue-i18n reads dots as nesting).
 export const messages = {
   "zh-CN": {
     open: "查看布局排名",
@@ -18,11 +19,12 @@ export const messages = {
     fell: "跌倒",
     sweepKeys: {
       slope_deg: "坡度角 θ [deg]",
-      "gravity.g_mps2": "重力加速度 g [m/s²]",
-      "gait.T_su_s": "支撑相时长 T_su [s]",
-      "gait.T_sw_s": "摆动相时长 T_sw [s]",
+      gravity_g_mps2: "重力加速度 g [m/s²]",
+      gait_T_su_s: "支撑相时长 T_su [s]",
+      gait_T_sw_s: "摆动相时长 T_sw [s]",
     },
     error: "无法载入布局排名：{msg}",
+    front: "↑ 前",
   },
   en: {
     open: "Show the layout ranking",
@@ -42,10 +44,11 @@ export const messages = {
     fell: "falls",
     sweepKeys: {
       slope_deg: "slope θ [deg]",
-      "gravity.g_mps2": "gravity g [m/s²]",
-      "gait.T_su_s": "support phase T_su [s]",
-      "gait.T_sw_s": "swing phase T_sw [s]",
+      gravity_g_mps2: "gravity g [m/s²]",
+      gait_T_su_s: "support phase T_su [s]",
+      gait_T_sw_s: "swing phase T_sw [s]",
     },
     error: "Cannot load the layout ranking: {msg}",
+    front: "↑ front",
   },
 };
