@@ -50,3 +50,21 @@ test("after finishing, a student sees where the layout ranks among all layouts",
   await page.getByTestId("explorer").scrollIntoViewIfNeeded();
   await shots.take("ranking");
 });
+
+test("a teacher ranks the layouts of a class design at any time", async ({ page, request }) => {
+  const shots = new Shots(page, "explorer-teacher-");
+  const cls = await (await request.post("/api/classes", { data: { name: "排名 1 班", teacher_name: "王老师", settings: {} } })).json();
+  await page.goto(`/?teacher&class=${cls.code}`);
+  await expect(page.getByTestId("teacher-page")).toBeVisible();
+  await page.getByTestId("teacher-field-token").fill(cls.teacher_token);
+  await page.getByTestId("teacher-btn-results").click();
+  await expect(page.getByTestId("teacher-class-info")).toBeVisible();
+  await page.getByTestId("teacher-btn-explorer").click(); // SPEC §7.2's design is the default
+  await expect(page.getByTestId("explorer-own")).toContainText("s̄ = 0.8227", { timeout: 60_000 });
+  await expect(page.locator('[data-testid^="explorer-best-"]')).toHaveCount(12);
+  // a wrong token is refused by the server, and the page says so
+  await page.getByTestId("teacher-field-token").fill("wrong");
+  await page.getByTestId("teacher-btn-explorer").click();
+  await expect(page.getByTestId("teacher-explorer-error")).toBeVisible();
+  await shots.take("ranking");
+});

@@ -1,6 +1,7 @@
 <script setup lang="ts">
 // The teacher's page (/?teacher or /#/teacher): create a class, then read its results with the
 // class code and the teacher token.
+import TeacherExplorer from "../components/explorer/TeacherExplorer.vue";
 import { computed, reactive, ref } from "vue";
 import { useI18n } from "vue-i18n";
 import { ApiError } from "../api/client";
@@ -214,6 +215,7 @@ function openCreated() {
         </table>
       </template>
     </section>
+    <TeacherExplorer v-if="results" :code="lookup.code" :token="lookup.token" />
   </main>
 </template>
 

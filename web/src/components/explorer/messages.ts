@@ -25,6 +25,9 @@ export const messages = {
     },
     error: "无法载入布局排名：{msg}",
     front: "↑ 前",
+    teacherHeading: "布局排名（班级设计）",
+    teacherNote: "输入一个设计（SPEC §2.1 输入文档，JSON）；班级的教师设置会覆盖其中的步态参数。学生只有在提交实验后才能看到自己设计的排名。",
+    teacherBadJson: "设计不是有效的 JSON：{msg}",
   },
   en: {
     open: "Show the layout ranking",
@@ -50,5 +53,8 @@ export const messages = {
     },
     error: "Cannot load the layout ranking: {msg}",
     front: "↑ front",
+    teacherHeading: "Layout ranking (a class design)",
+    teacherNote: "Enter a design (a SPEC §2.1 input document, JSON); the class's teacher settings replace its gait values. Students see the ranking of their own design only after finishing.",
+    teacherBadJson: "the design is not valid JSON: {msg}",
   },
 };
