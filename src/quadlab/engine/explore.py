@@ -239,10 +239,10 @@ def _segment(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u
              v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Σσ and the first bad sample over one phase, for L layouts (the polygon is fixed in a phase).
 
-    σ_L(t) = min_e d0[t, e] + u_L du[t, e] + v_L dv[e]. The phase is cut into blocks; in a block
-    where a bound proves one edge e* below the others and positive at every sample, the block sum
-    is that edge's, Σd0 + u Σdu + n v dv (O(1) per layout); the other blocks are evaluated sample by
-    sample.
+    σ_L(t) = min_e d0[t, e] + u_L du[t, e] + v_L dv[e]. Where a bound proves one edge e* below the
+    others and positive at every sample of the phase, the sum is that edge's, Σd0 + u Σdu + n v dv
+    (O(1) per layout); otherwise the phase is cut into ``BLOCKS`` blocks and tested again block by
+    block, and the blocks still undecided are evaluated sample by sample.
 
     Parameters
     ----------
@@ -259,8 +259,39 @@ def _segment(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u
     bad : ndarray, shape (L,) bool
         Some sample has lift-off or σ ≤ 0.
     """
+    n, L = len(d0), len(u)
+    sums, j = np.zeros(L), np.full(L, n)
+    # first the whole phase as one block: most swing phases are decided here
+    whole = _bounds(d0, du, dv, lift, u, v, 1)
+    done = whole.easy[:, 0]
+    sums[done] = whole.block_sum[done, 0]
+    rest = np.flatnonzero(~done)
+    if rest.size:
+        sums[rest], j[rest] = _blocks(d0, du, dv, lift, u[rest], v[rest])
+    return sums, j, j < n
+
+
+@dataclass(frozen=True)
+class _Bounds:
+    """Per (layout, block) bounds of one phase (``_bounds``)."""
+
+    B: int
+    nb: int
+    valid: np.ndarray  # (nb, B) bool: not a padding sample
+    d0p: np.ndarray  # (nb·B, E) padded samples
+    dup: np.ndarray
+    liftp: np.ndarray  # (nb, B)
+    first: np.ndarray  # (L, nb, E) edge distances at each block's first sample, exactly
+    easy: np.ndarray  # (L, nb) bool: one edge is the minimum and positive over the block
+    block_sum: np.ndarray  # (L, nb) Σσ over the easy blocks [m], 0 elsewhere
+
+
+def _bounds(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u: np.ndarray,
+            v: np.ndarray, blocks: int) -> _Bounds:
+    """Cut a phase into ``blocks`` blocks and decide, per layout and block, whether a bound proves one
+    edge e* (the lowest at the block's first sample) below the others and positive at every sample."""
     n, E = d0.shape
-    nb = min(n, BLOCKS)
+    nb = min(n, blocks)
     B = -(-n // nb)
     nb = -(-n // B)
     pad = np.minimum(np.arange(nb * B), n - 1)  # repeating the last sample changes no min or max
@@ -290,7 +321,19 @@ def _segment(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u
     easy = (ub < -BOUND_EPS).all(axis=2) & (lb > BOUND_EPS) & ~liftp.any(axis=1)[None, :]
     block_sum = np.where(easy, sum0[kk, e_star] + u[:, None] * sumu[kk, e_star]
                          + (n_valid * v[:, None]) * dv[e_star], 0.0)
-    sums = block_sum.sum(axis=1)
+    return _Bounds(B, nb, valid, d0p, dup, liftp, first, easy, block_sum)
+
+
+def _blocks(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u: np.ndarray,
+            v: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """``_segment`` for the layouts the whole-phase bound did not decide: ``BLOCKS`` blocks, then
+    sample by sample where a block is not decided. Returns (Σσ, first bad sample or n)."""
+    n, E = d0.shape
+    L = len(u)
+    bd = _bounds(d0, du, dv, lift, u, v, BLOCKS)
+    B, nb, valid, d0p, dup, liftp, first, easy = bd.B, bd.nb, bd.valid, bd.d0p, bd.dup, bd.liftp, bd.first, bd.easy
+    kk = np.arange(nb)[None, :]
+    sums = bd.block_sum.sum(axis=1)
     # a block whose first sample is bad ends the search there: later blocks need no evaluation
     first_bad = liftp[None, :, 0] | ~(first.min(axis=2) > 0.0)  # σ at the block start, exactly
     j = np.where(first_bad.any(axis=1), np.argmax(first_bad, axis=1) * B, n)
@@ -310,7 +353,7 @@ def _segment(d0: np.ndarray, du: np.ndarray, dv: np.ndarray, lift: np.ndarray, u
         sums += np.bincount(l_, weights=np.where(ok, sigma, 0.0).sum(axis=1), minlength=L)
         has = bad.any(axis=1)
         np.minimum.at(j, l_[has], rows[has, 0] + np.argmax(bad[has], axis=1))
-    return sums, j, j < n
+    return sums, j
 
 
 def _exit_margin(kin: _Kinematics, d: Design, m_G: float, m1: float, m2: float,
