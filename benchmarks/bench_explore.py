@@ -44,20 +44,22 @@ def main() -> None:
     t = time.perf_counter()
     rows = quadlab.explore_layouts(doc)
     first = time.perf_counter() - t
-    times = []
+    times, cpu = [], []
     for _ in range(args.runs):
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         quadlab.explore_layouts(doc)
         times.append(time.perf_counter() - t)
+        cpu.append(time.process_time() - c)
     explore = statistics.median(times)
     ls = layout_set()
     rng = random.Random(1)
-    sim = []
+    sim, sim_cpu = [], []
     for i in rng.sample(range(len(ls.dicts)), args.sample):
         d = {**doc, "layout": ls.dicts[i]}
-        t = time.perf_counter()
+        t, c = time.perf_counter(), time.process_time()
         quadlab.simulate(d)
         sim.append(time.perf_counter() - t)
+        sim_cpu.append(time.process_time() - c)
     one = statistics.median(sim)
     from quadlab.service.explorer import SWEEPS
 
@@ -67,8 +69,11 @@ def main() -> None:
     n, distinct = sum(r["count"] for r in rows), len(rows)
     print(f"explore_layouts on SPEC §7.2: {n} layouts, {distinct} distinct")
     print(f"  first call (with the enumeration): {first * 1e3:.0f} ms")
-    print(f"  median of {args.runs}: {explore * 1e3:.0f} ms  ({min(times) * 1e3:.0f}–{max(times) * 1e3:.0f})")
-    print(f"simulate, median of {args.sample} layouts: {one * 1e3:.1f} ms")
+    print(f"  median of {args.runs}: {explore * 1e3:.0f} ms wall ({min(times) * 1e3:.0f}–{max(times) * 1e3:.0f}), "
+          f"{statistics.median(cpu) * 1e3:.0f} ms CPU")
+    print(f"simulate, median of {args.sample} layouts: {one * 1e3:.1f} ms wall, {statistics.median(sim_cpu) * 1e3:.1f} ms CPU")
+    print(f"  CPU: explore = {statistics.median(cpu) / statistics.median(sim_cpu):.1f} simulate calls; "
+          f"× {len(ls.dicts)} calls: {statistics.median(sim_cpu) * len(ls.dicts) / statistics.median(cpu):.0f}× faster")
     print(f"  × {n} = {one * n:.0f} s ({one * n / 60:.1f} min): explore is {one * n / explore:.0f}× faster")
     print(f"  × {distinct} = {one * distinct:.0f} s: explore is {one * distinct / explore:.0f}× faster")
     print(f"sweep of the explorer page ({sum(len(v) for v in SWEEPS.values())} simulate calls): {sweep * 1e3:.0f} ms")
