@@ -62,9 +62,11 @@ test("a teacher ranks the layouts of a class design at any time", async ({ page,
   await page.getByTestId("teacher-btn-explorer").click(); // SPEC §7.2's design is the default
   await expect(page.getByTestId("explorer-own")).toContainText("s̄ = 0.8227", { timeout: 60_000 });
   await expect(page.locator('[data-testid^="explorer-best-"]')).toHaveCount(12);
+  await page.getByTestId("teacher-explorer").scrollIntoViewIfNeeded();
+  await shots.take("ranking");
   // a wrong token is refused by the server, and the page says so
   await page.getByTestId("teacher-field-token").fill("wrong");
   await page.getByTestId("teacher-btn-explorer").click();
-  await expect(page.getByTestId("teacher-explorer-error")).toBeVisible();
-  await shots.take("ranking");
+  await expect(page.getByTestId("teacher-explorer-error")).toContainText("X-Teacher-Token");
+  await shots.take("refused");
 });
