@@ -8,7 +8,7 @@ from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 import quadlab
-from quadlab.service import schemas, services, simulation
+from quadlab.service import columns, schemas, services, simulation
 from quadlab.service.deps import AttemptAccess, MaybeUser, OwnedAttempt, ReadAttempt, SessionDep, StudentUser
 from quadlab.service.errors import ApiError, not_found
 from quadlab.service.ratelimit import rate_limit
@@ -17,11 +17,16 @@ router = APIRouter(prefix="/api")
 
 JSON = "application/json"
 ERRORS = {"model": schemas.ApiErrors}
-RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}}}}
+COMPACT = {columns.MEDIA_TYPE: {"schema": {"type": "string", "format": "binary", "description":
+                                           "the compact plot view (docs/api.md), sent for Accept: "
+                                           + columns.MEDIA_TYPE}}}
+RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}},
+                          **COMPACT}}
 
 
-def _json(document: Any, status: int = 200) -> Response:
-    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON)
+def _json(document: Any, status: int = 200, vary: bool = False) -> Response:
+    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON,
+                    headers={"Vary": "Accept"} if vary else None)
 
 
 def _parse_document(raw: bytes) -> Any:
@@ -45,18 +50,24 @@ def health() -> dict[str, str]:
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def create_simulation(request: Request) -> Response:
-    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid)."""
+    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
+
+    ``Accept: application/vnd.quadlab.columns`` returns the compact plot view (docs/api.md) instead.
+    """
     raw = await request.body()
     try:
         doc = _parse_document(raw)
     except ApiError as exc:
         return _json({"schema_version": "1.1", "status": "invalid_input",
                       "errors": [{k: exc.error[k] for k in ("code", "field", "message", "message_en")}]}, 422)
+    compact = columns.accepts(request.headers.get("accept"))
     out = await run_in_threadpool(simulation.simulate_light, doc, request.app.state.ops,
-                                  request.headers.get("x-queue-ticket"))
+                                  request.headers.get("x-queue-ticket"), compact)
+    invalid = out.get("status") == "invalid_input"
     body, encoding = await run_in_threadpool(simulation.encode, out.body, request.headers.get("accept-encoding", ""))
-    return Response(body, status_code=422 if out.get("status") == "invalid_input" else 200, media_type=JSON,
-                    headers={**simulation.headers(out), **encoding})
+    return Response(body, status_code=422 if invalid else 200,
+                    media_type=columns.MEDIA_TYPE if compact and not invalid else JSON,
+                    headers={**simulation.headers(out), **encoding, "Vary": "Accept, Accept-Encoding"})
 
 
 # --- attempts ------------------------------------------------------------------------------------
@@ -114,18 +125,26 @@ def save_step(number: int, body: schemas.StepSave, attempt: OwnedAttempt, sessio
 
 
 @router.post("/attempts/{attempt_id}/runs", tags=["attempts"],
-             responses={200: {"model": schemas.RunResponse}, 401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS,
-                        422: ERRORS, 503: ERRORS})
+             responses={200: {"model": schemas.RunResponse, "content": COMPACT}, 401: ERRORS, 403: ERRORS,
+                        404: ERRORS, 409: ERRORS, 422: ERRORS, 503: ERRORS})
 def run_attempt(request: Request, attempt: OwnedAttempt, session: SessionDep,
                 body: schemas.RunRequest | None = None) -> Response:
-    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3."""
+    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3.
+
+    ``Accept: application/vnd.quadlab.columns`` returns the same response as the compact plot view.
+    """
     ops, ticket = request.app.state.ops, request.headers.get("x-queue-ticket")
+    compact = columns.accepts(request.headers.get("accept"))
     run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride,
-                                       simulate=lambda doc: simulation.simulate_light(doc, ops, ticket))
-    head = orjson.dumps({"run": services.run_view(run), "return_to": attempt.return_to})
-    content, encoding = simulation.encode(head[:-1] + b',"result":' + result.body + b"}",
-                                          request.headers.get("accept-encoding", ""))
-    return Response(content=content, media_type=JSON, headers={**simulation.headers(result), **encoding})
+                                       simulate=lambda doc: simulation.simulate_light(doc, ops, ticket, compact))
+    outer = {"run": services.run_view(run), "return_to": attempt.return_to}
+    if compact:
+        content = columns.wrap(result.body, orjson.loads(orjson.dumps(outer)), "result")
+    else:
+        content = orjson.dumps(outer)[:-1] + b',"result":' + result.body + b"}"
+    content, encoding = simulation.encode(content, request.headers.get("accept-encoding", ""))
+    return Response(content=content, media_type=columns.MEDIA_TYPE if compact else JSON,
+                    headers={**simulation.headers(result), **encoding, "Vary": "Accept, Accept-Encoding"})
 
 
 @router.get("/attempts/{attempt_id}/runs/{run_id}", tags=["attempts"],

@@ -16,6 +16,7 @@ from quadlab.service.accounts import AuthConfig
 from quadlab.service.api import router
 from quadlab.service.api_accounts import router as accounts_router
 from quadlab.service.config import OpsConfig
+from quadlab.service.explorer import router as explorer_router
 from quadlab.service.errors import ApiError
 from quadlab.service.http import SecurityHeaders, static_file
 from quadlab.service.opsapi import router as ops_router
@@ -128,11 +129,12 @@ def create_app(database_url: str | None = None, static_dir: Path | None = None, 
     app.include_router(router)
     app.include_router(accounts_router)
     app.include_router(ops_router)
+    app.include_router(explorer_router)
     ilab.install(app, ilab.IlabConfig.from_env())  # GET /ilab and the outbox worker (off unless configured)
 
     root = Path(static_dir or DEFAULT_STATIC_DIR).resolve()
-    api_routes = [r for r in (*router.routes, *accounts_router.routes, *ops_router.routes, *ilab.router.routes)
-                  if getattr(r, "methods", None)]
+    api_routes = [r for r in (*router.routes, *accounts_router.routes, *ops_router.routes, *ilab.router.routes,
+                              *explorer_router.routes) if getattr(r, "methods", None)]
 
     @app.get("/{path:path}", include_in_schema=False)
     def front_end(path: str, request: Request):

@@ -27,15 +27,20 @@ from quadlab.service.procs import die_with_parent
 _SECONDS_PER_SAMPLE_0 = 2.0e-5  # first guess, before any run is measured (7.8 µs simulate + dumps, ×2)
 
 
-def _work(doc: dict[str, Any]) -> tuple[dict[str, Any], bytes]:
+def _work(doc: dict[str, Any], compact: bool = False) -> tuple[dict[str, Any], bytes]:
     """In a worker: simulate and serialise. Returns the document without its series (plain JSON
-    values, for the service's records) and the whole document as JSON bytes."""
+    values, for the service's records) and the whole document as JSON bytes, or as the compact
+    plot view (``application/vnd.quadlab.columns``) when ``compact``."""
     import orjson
 
     import quadlab
+    from quadlab.service import columns
 
     result = quadlab.simulate(doc)
-    body = quadlab.dumps(result)
+    if compact and result.get("status") != "invalid_input":
+        body = columns.encode(result, ("timeseries",))
+    else:
+        body = quadlab.dumps(result)
     light = orjson.loads(quadlab.dumps({k: v for k, v in result.items() if k not in ("timeseries", "extensions")}))
     return light, body
 
@@ -198,9 +203,11 @@ class SimulationPool:
         finally:
             self._leave(job_id, measured)
 
-    def simulate(self, doc: dict[str, Any], samples: int, ticket: str | None = None) -> Outcome:
-        """Run ``doc`` in a worker (blocking the calling thread while it waits and runs)."""
-        (light, body), waited = self._run(_work, (doc,), samples, ticket)
+    def simulate(self, doc: dict[str, Any], samples: int, ticket: str | None = None,
+                 compact: bool = False) -> Outcome:
+        """Run ``doc`` in a worker (blocking the calling thread while it waits and runs); the body is
+        JSON, or the compact plot view when ``compact``."""
+        (light, body), waited = self._run(_work, (doc, compact), samples, ticket)
         return Outcome(light, body, waited)
 
     def simulate_full(self, doc: dict[str, Any], samples: int) -> dict[str, Any]:

@@ -53,14 +53,16 @@ class Simulated(dict):
     waited_s: float = 0.0
 
 
-def simulate_light(doc: dict[str, Any], config: OpsConfig, ticket: str | None = None) -> Simulated:
-    """Prepare and run ``doc`` in the pool (blocking the calling thread)."""
+def simulate_light(doc: dict[str, Any], config: OpsConfig, ticket: str | None = None,
+                   compact: bool = False) -> Simulated:
+    """Prepare and run ``doc`` in the pool (blocking the calling thread). ``body`` is the JSON
+    document, or its compact plot view (docs/api.md) when ``compact`` and the input is valid."""
     prepared = prepare(doc, config)
     if isinstance(prepared, dict):
         out = Simulated(prepared)
         out.body = quadlab.dumps(prepared)
         return out
-    outcome = pool_of(config).simulate(prepared.doc, prepared.samples, ticket=ticket)
+    outcome = pool_of(config).simulate(prepared.doc, prepared.samples, ticket=ticket, compact=compact)
     out = Simulated(outcome.light)
     out.body, out.stride, out.samples, out.waited_s = outcome.body, prepared.stride, prepared.samples, outcome.waited_s
     return out

@@ -1,6 +1,7 @@
 // The one place the front end talks to the service (JSON API under /api), through the client
 // generated from the OpenAPI schema.
 import { ApiError, http, toError, unwrap, type Schemas } from "./client";
+import { ACCEPT_COLUMNS, readBody } from "./columns";
 import { ticketDone, ticketHeaders } from "./queue";
 import type { InputDocument } from "../model/document";
 import type { ResultDoc } from "../model/result";
@@ -21,16 +22,23 @@ export interface AttemptInfo {
 // a guest's token, else nothing (the session cookie authorises the student's own attempt)
 const hdr = (a: AttemptInfo): { "X-Attempt-Token"?: string } => (a.token ? { "X-Attempt-Token": a.token } : {});
 
-/** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
+/**
+ * POST /api/simulations: the result document, or the field errors of an invalid input (422).
+ * Asks for the compact plot view (docs/api.md; `extensions.timeseries` is not sent).
+ */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
   const { data, error, response } = await http
-    .POST("/api/simulations", { body: doc as unknown as Record<string, never>, headers: ticketHeaders() })
+    .POST("/api/simulations", {
+      body: doc as unknown as Record<string, never>,
+      headers: { ...ticketHeaders(), Accept: ACCEPT_COLUMNS },
+      parseAs: "arrayBuffer",
+    })
     .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
     return { errors: (error as { errors: FieldError[] }).errors };
   }
   if (!response.ok || !data) throw toError(response.status, error);
-  return { result: data as unknown as ResultDoc };
+  return { result: readBody<ResultDoc>(data as unknown as ArrayBuffer, response) };
 }
 
 /** POST /api/attempts: a guest's (name and number, no class) or the logged-in student's (their class). */
@@ -55,13 +63,14 @@ export const saveStep = (a: AttemptInfo, number: number, inputs: Record<string, 
     }),
   );
 
-/** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run). */
+/** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run), compact view. */
 export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunResponse | { errors: FieldError[] }> {
   const { data, error, response } = await http
     .POST("/api/attempts/{attempt_id}/runs", {
       params: { path: { attempt_id: a.id }, header: hdr(a) },
       body: { timeseries_stride: stride },
-      headers: ticketHeaders(),
+      headers: { ...ticketHeaders(), Accept: ACCEPT_COLUMNS },
+      parseAs: "arrayBuffer",
     })
     .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
@@ -69,7 +78,7 @@ export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunRes
     if (errs.every((e) => e.field)) return { errors: errs };
   }
   if (!response.ok || !data) throw toError(response.status, error);
-  return data as unknown as RunResponse;
+  return readBody<RunResponse>(data as unknown as ArrayBuffer, response);
 }
 
 export const listQuestions = (a: AttemptInfo) =>

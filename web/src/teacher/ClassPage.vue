@@ -5,6 +5,7 @@
 import { computed, onBeforeUnmount, onMounted, reactive, ref, watch } from "vue";
 import { useI18n } from "vue-i18n";
 import * as Acc from "../api/accounts";
+import TeacherExplorer from "../components/explorer/TeacherExplorer.vue";
 import { rangeText } from "../model/validate";
 import { useFormErrors } from "../pages/form";
 import { navigate, route } from "../router";
@@ -25,7 +26,7 @@ import {
 const { t, locale } = useI18n();
 const code = computed(() => (route.value.name === "teacherClass" ? route.value.code : ""));
 const cls = ref<Acc.ClassView | null>(null);
-const tab = ref<"gradebook" | "settings" | "students" | "audit">("gradebook");
+const tab = ref<"gradebook" | "settings" | "students" | "audit" | "explorer">("gradebook");
 const top = useFormErrors([]);
 const bi = (m: { message: string; message_en: string }) => (locale.value === "en" ? m.message_en : m.message);
 const when = (iso: string | null) => (iso ? new Date(iso).toLocaleString(locale.value) : "–");
@@ -271,7 +272,7 @@ onBeforeUnmount(() => {
       </div>
       <nav class="tabs" role="tablist">
         <button
-          v-for="k in ['gradebook', 'settings', 'students', 'audit'] as const"
+          v-for="k in ['gradebook', 'settings', 'students', 'audit', 'explorer'] as const"
           :key="k"
           type="button"
           role="tab"
@@ -484,6 +485,9 @@ onBeforeUnmount(() => {
           </tbody>
         </table>
       </section>
+
+      <!-- the design explorer for a design of the class, at any time -->
+      <TeacherExplorer v-if="tab === 'explorer'" :code="cls.code" />
     </template>
   </main>
 </template>
