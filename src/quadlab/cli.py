@@ -9,6 +9,12 @@ Commands
     ``--json`` prints the whole SPEC §6 document instead; ``--out PATH`` writes it to a file;
     ``--csv DIR`` writes the time series as CSV files (below). ``--lang zh|en`` picks the summary
     language; the default is ``zh`` (zh-CN), the platform's default language.
+``quadlab replay FILE [--json] [--out PATH] [--video PATH] [--mu X] [--set KEY=VALUE …] [--lang zh|en]``
+    Replays the planned gait in MuJoCo (``quadlab.replay``, docs/model.md "Physics replay") and
+    prints the verdict (walks / slides / tips, with its time), the explanation and the key figures;
+    ``--json`` prints the whole result document with its ``replay`` section, ``--out`` writes it,
+    ``--video PATH`` writes an animated PNG of the replay, ``--mu`` is the what-if friction and
+    ``--set`` any other replay option (``--set tilt_threshold_deg=10``). Exit status as for ``run``.
 ``quadlab example N``
     Prints the input document of SPEC §7's example N (1, 2 or 3) as JSON.
 ``quadlab serve [--host H] [--port P] [--database URL] [--workers N]``
@@ -58,7 +64,7 @@ import numpy as np
 
 from quadlab.engine.inputs import EXAMPLE_INPUTS, example_input, parse_json
 
-__all__ = ["main", "summary_text", "write_csv"]
+__all__ = ["main", "summary_text", "replay_text", "write_csv"]
 
 # ------------------------------------------------------------------------------------------------
 # The readable summary
@@ -463,6 +469,106 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+_REPLAY_TEXT = {
+    "walks": ("能走：按规划行走", "walks: follows the plan"),
+    "slides": ("打滑", "slides"),
+    "tips": ("倾翻", "tips"),
+    "title": ("quadlab 物理校核（MuJoCo 回放）", "quadlab physics check (MuJoCo replay)"),
+    "verdict": ("结论", "verdict"),
+    "at": ("时刻", "at"),
+    "error": ("机身偏离规划（最大）", "body off the plan (max)"),
+    "drift": ("周期末沿坡下移", "down-slope drift at the end"),
+    "tilt": ("最大倾斜", "max tilt"),
+    "slip": ("支撑足滑移（最大，各腿）", "stance-foot slip (max, per leg)"),
+    "torque": ("关节力矩峰值 [髋, 膝]（各腿）", "peak joint torque [hip, knee] (per leg)"),
+    "wall": ("计算耗时", "computed in"),
+}
+
+
+def replay_text(document: dict, lang: str = "zh") -> str:
+    """The readable summary of a replay (``quadlab replay``)."""
+    k = 0 if lang == "zh" else 1
+    rep = document.get("replay")
+    if rep is None:
+        return summary_text(document, lang)
+    s = rep["summary"]
+    t = (lambda key: _REPLAY_TEXT[key][k])
+    when = "" if s["verdict_t_s"] is None else f" ({t('at')} t = {_g(s['verdict_t_s'])} s)"
+    legs = ", ".join(_g(x) for x in s["slip_max_mm"])
+    torque = "; ".join(f"[{_g(a)}, {_g(b)}]" for a, b in s["peak_abs_joint_torque_Nm"])
+    lines = [
+        t("title"),
+        f"{t('verdict')}: {s['verdict']} — {t(s['verdict'])}{when}",
+        s["explanation"]["zh" if lang == "zh" else "en"],
+        f"{t('error')}: {_g(s['max_body_error_mm'])} mm",
+        f"{t('drift')}: {_g(s['final_downslope_drift_mm'])} mm",
+        f"{t('tilt')}: {_g(s['max_tilt_deg'])}°",
+        f"{t('slip')}: {legs} mm",
+        f"{t('torque')}: {torque} N·m",
+        f"{t('wall')}: {_g(s['wall_time_s'])} s",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def _replay_options(args: argparse.Namespace) -> dict[str, Any]:
+    opts: dict[str, Any] = {}
+    for item in args.set or []:
+        key, sep, value = item.partition("=")
+        if not sep:
+            raise _Fail(f"quadlab: --set expects KEY=VALUE, got {item!r}")
+        try:
+            opts[key.strip()] = float(value)
+        except ValueError:
+            raise _Fail(f"quadlab: --set {key.strip()} expects a number, got {value!r}") from None
+    if args.mu is not None:
+        opts["mu"] = args.mu
+    return opts
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    text = _read(args.file)
+    try:
+        doc = parse_json(text)
+    except ValueError as exc:
+        where = "standard input" if args.file == "-" else repr(args.file)
+        raise _Fail(f"quadlab: {where}: {exc}") from None
+    opts = _replay_options(args)
+    if args.video:  # the GL backend is chosen when mujoco is first imported
+        os.environ.setdefault("MUJOCO_GL", "egl")
+
+    def go() -> tuple[dict, Any]:
+        from quadlab.physics.replay import replay_with_states
+
+        return replay_with_states(doc, **opts)
+
+    document, states = _with_progress(go)
+    payload = _dumps(document) if (args.json or args.out) else b""
+    if args.out:
+        try:
+            Path(args.out).write_bytes(payload)
+        except OSError as exc:
+            raise _Fail(f"quadlab: cannot write {args.out!r}: {exc.strerror or exc}") from None
+    if document.get("status") == "invalid_input":
+        if args.json:
+            sys.stdout.buffer.write(payload + b"\n")
+            sys.stdout.flush()
+        sys.stderr.write(_error_lines(document.get("errors", [])))
+        return 2
+    if args.video and states is not None:
+        from quadlab.physics.video import write_video
+
+        try:
+            write_video(doc, opts, states, args.video)
+        except OSError as exc:
+            raise _Fail(f"quadlab: cannot write {args.video!r}: {exc.strerror or exc}") from None
+    if args.json:
+        sys.stdout.buffer.write(payload + b"\n")
+    else:
+        sys.stdout.write(replay_text(document, args.lang))
+    sys.stdout.flush()
+    return 0
+
+
 def _cmd_example(args: argparse.Namespace) -> int:
     sys.stdout.write(json.dumps(example_input(args.n), indent=1, ensure_ascii=False) + "\n")
     sys.stdout.flush()
@@ -497,7 +603,7 @@ def _parser() -> argparse.ArgumentParser:
         epilog="Exit status: 0 result (completed, fell, unreachable); 2 invalid input, unreadable file, "
                "bad JSON or usage; 1 internal error.",
     )
-    sub = p.add_subparsers(dest="command", required=True, metavar="{run,example,serve}")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{run,replay,example,serve}")
 
     run = sub.add_parser("run", help="simulate an input document and print a summary",
                          description="Simulate one gait cycle for an input document (SPEC §2).")
@@ -508,6 +614,19 @@ def _parser() -> argparse.ArgumentParser:
                      "(samples.csv, one K.csv per array key, ext_* for the extensions; units in column names)")
     run.add_argument("--lang", choices=("zh", "en"), default="zh", help="summary language (default: zh, zh-CN)")
     run.set_defaults(func=_cmd_run)
+
+    rp = sub.add_parser("replay", help="replay the planned gait in MuJoCo (physics check)",
+                        description="Replay the planned joint motion in MuJoCo under the design's g and μ "
+                                    "and judge it: walks, slides or tips.")
+    rp.add_argument("file", metavar="FILE", help="input document (JSON); '-' reads standard input")
+    rp.add_argument("--json", action="store_true", help="print the whole result document with its replay section")
+    rp.add_argument("--out", metavar="PATH", help="write that document (JSON) to PATH")
+    rp.add_argument("--video", metavar="PATH", help="write an animated PNG of the replay to PATH")
+    rp.add_argument("--mu", type=float, default=None, help="what-if friction coefficient (default: the design's)")
+    rp.add_argument("--set", action="append", metavar="KEY=VALUE",
+                    help="any other replay option, e.g. tilt_threshold_deg=10 (repeatable)")
+    rp.add_argument("--lang", choices=("zh", "en"), default="zh", help="summary language (default: zh, zh-CN)")
+    rp.set_defaults(func=_cmd_replay)
 
     ex = sub.add_parser("example", help="print the input of SPEC §7's example N",
                         description="Print the input document of SPEC §7's worked example N as JSON.")

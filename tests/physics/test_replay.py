@@ -247,3 +247,45 @@ def test_import_quadlab_does_not_import_mujoco():
     code = "import sys, quadlab; quadlab.simulate; print('mujoco' in sys.modules)"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
     assert out.stdout.strip() == "False"
+
+
+def test_cli_replay_summary_and_json(tmp_path, capsys):
+    import json
+
+    from quadlab import cli
+    from spec_examples import EXAMPLES
+
+    src = EXAMPLES / f"{EX2}.input.json"
+    assert cli.main(["replay", str(src), "--lang", "en", "--mu", "0.6"]) == 0
+    out = capsys.readouterr().out
+    assert "verdict: walks" in out and "It really walks" in out
+    assert cli.main(["replay", str(src), "--json", "--set", "out_dt_s=1"]) == 0
+    doc = json.loads(capsys.readouterr().out)
+    assert doc["replay"]["summary"]["verdict"] == "slides"
+    assert len(doc["replay"]["timeseries"]["t_s"]) == 81  # 0..80 s every 1 s
+    assert doc["summary"]["s_bar"] == pytest.approx(0.82270, abs=5e-6)  # the grade's s̄ is untouched
+    assert cli.main(["replay", str(src), "--set", "servo_hz=1000"]) == 2
+    assert "replay.servo_hz" in capsys.readouterr().err
+
+
+def test_apng_writer_roundtrip(tmp_path):
+    """The APNG frames decompress to the pixels written (zlib, filter 0 per row)."""
+    import struct
+    import zlib
+
+    from quadlab.physics.video import write_apng
+
+    frames = [np.full((2, 3, 3), k, dtype=np.uint8) for k in (10, 200)]
+    path = tmp_path / "v.png"
+    write_apng(frames, path)
+    b = path.read_bytes()
+    assert b[:8] == b"\x89PNG\r\n\x1a\n"
+    i, chunks = 8, []
+    while i < len(b):
+        n = struct.unpack(">I", b[i:i + 4])[0]
+        chunks.append((b[i + 4:i + 8], b[i + 8:i + 8 + n]))
+        i += 12 + n
+    kinds = [k for k, _ in chunks]
+    assert kinds == [b"IHDR", b"acTL", b"fcTL", b"IDAT", b"fcTL", b"fdAT", b"IEND"]
+    second = zlib.decompress(chunks[5][1][4:])
+    assert second == (b"\x00" + bytes([200] * 9)) * 2

@@ -194,6 +194,7 @@ def mjcf(d: Design, mp: MassProperties, *, mu: float, g: float, O0: np.ndarray, 
   <option timestep="{physics_dt!r}" gravity="0 0 {-g!r}" integrator="implicitfast" cone="{CONE}" noslip_iterations="{NOSLIP_ITERATIONS}"/>
   <size memory="4M"/>
   <worldbody>
+    <light name="sun" directional="true" pos="0 0 5" dir="0.3 0.2 -1" diffuse="0.9 0.9 0.9"/>
     <geom name="ground" type="plane" size="0 0 1" pos="{_f(ground)}" quat="{_quat_y(-d.theta)}" contype="0" conaffinity="1" condim="3" friction="{mu!r} 0 0" rgba="0.8 0.78 0.72 1"/>
     <body name="frame" pos="{_f(O0)}" quat="{_quat_y(-d.theta)}">
       <freejoint name="frame"/>

@@ -110,19 +110,25 @@ def replay(doc: Any, **options: Any) -> dict[str, Any]:
     ``foot_radius_mm``, ``torque_limit_Nm`` (None: no motor limit), ``slide_threshold_mm``,
     ``tilt_threshold_deg``, ``out_dt_s`` (sampling of the returned time series).
     """
+    return replay_with_states(doc, **options)[0]
+
+
+def replay_with_states(doc: Any, **options: Any) -> tuple[dict[str, Any], np.ndarray | None]:
+    """:func:`replay` and the raw sensor rows at the plan samples (for the video), or None."""
     design = validate(doc)
     if isinstance(design, list):
-        return invalid_input(design)
+        return invalid_input(design), None
     opts, errors = check_options(options)
     if errors:
-        return invalid_input(errors)
+        return invalid_input(errors), None
     result = run(dataclasses.replace(design, stride=1))
     motion = planned_motion(design)
     if isinstance(motion, kinematics.Unreachable):
-        return {**result, "replay": None}
-    section = replay_section(design, motion, result, opts)
+        return {**result, "replay": None}, None
+    sens, wall = simulate_physics(design, motion, opts)
+    section = replay_section(design, motion, result, opts, sens, wall)
     out = run(design) if design.stride != 1 else result
-    return {**out, "replay": section}
+    return {**out, "replay": section}, sens
 
 
 def steps_needed(d: Design, opts: dict[str, Any]) -> int:
@@ -227,10 +233,12 @@ def _first(mask: np.ndarray) -> int | None:
     return int(np.argmax(mask)) if mask.any() else None
 
 
-def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any],
-                   opts: dict[str, Any]) -> dict[str, Any]:
-    """The ``replay`` section (docs/result.schema.json) from the physics and the textbook result."""
-    sens, wall = simulate_physics(d, motion, opts)
+def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any], opts: dict[str, Any],
+                   sens: np.ndarray, wall: float) -> dict[str, Any]:
+    """The ``replay`` section (docs/result.schema.json) from the sensor rows and the textbook result.
+
+    ``sens`` has one row per plan sample j = 0..N (:func:`simulate_physics`); ``wall`` is its time [s].
+    """
     n = len(motion.t)
     t_hat, _, n_hat = slope_axes(d.theta)
     O = sens[:, 0:3]
