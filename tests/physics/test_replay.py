@@ -289,3 +289,19 @@ def test_apng_writer_roundtrip(tmp_path):
     assert kinds == [b"IHDR", b"acTL", b"fcTL", b"IDAT", b"fcTL", b"fdAT", b"IEND"]
     second = zlib.decompress(chunks[5][1][4:])
     assert second == (b"\x00" + bytes([200] * 9)) * 2
+
+
+def test_document_validates_against_the_schema():
+    import json
+    from pathlib import Path
+
+    import jsonschema
+
+    from quadlab import dumps
+
+    schema = json.loads((Path(__file__).resolve().parents[2] / "docs" / "result.schema.json").read_text())
+    validator = jsonschema.Draft202012Validator(schema)
+    for doc in (example_input(EX1, **{"gait.mu": 0.6}), example_input("edge_unreachable_plan")):
+        out = json.loads(dumps(rp.replay(doc, out_dt_s=1.0)))
+        errors = [e.message for e in validator.iter_errors(out)]
+        assert errors == []
