@@ -222,6 +222,13 @@ def test_bad_options_are_clear_errors():
     assert "[0, 2]" in e["message_en"] and "-1" in e["message_en"] and "摩擦系数" in e["message"]
 
 
+def test_cost_bound():
+    """80 s at 0.1 ms is 805 000 steps > 490 000: refused before anything runs."""
+    out = rp.replay(example_input(EX2), physics_dt_s=1e-4)
+    assert out["status"] == "invalid_input" and out["errors"][0]["code"] == "E_BUDGET"
+    assert "805000" in out["errors"][0]["message_en"]
+
+
 def test_invalid_and_unreachable_documents():
     assert rp.replay({"frame": 3})["status"] == "invalid_input"
     doc = example_input("edge_unreachable_plan")

@@ -40,7 +40,9 @@ OPTIONS: dict[str, tuple[Any, float, float, str, str, str]] = {
     "tilt_threshold_deg": (5.0, 0.1, 90.0, "deg", "倾翻阈值", "tip threshold"),
     "out_dt_s": (0.1, 0.001, 10.0, "s", "输出采样间隔", "output sampling interval"),
 }
-MAX_PHYSICS_STEPS = 2_000_000  # the cost bound of one replay (≈ 40 s of one core)
+# The cost bound of one replay: the longest cycle SPEC §2.11 allows (4 × (60 + 60) s) at the default
+# 1 ms step plus 10 s of settling, ≈ 7 s of one core at 15 µs a step.
+MAX_PHYSICS_STEPS = 490_000
 
 
 def defaults() -> dict[str, Any]:
@@ -119,6 +121,13 @@ def replay_with_states(doc: Any, **options: Any) -> tuple[dict[str, Any], np.nda
     if isinstance(design, list):
         return invalid_input(design), None
     opts, errors = check_options(options)
+    if not errors and steps_needed(design, opts) > MAX_PHYSICS_STEPS:
+        n = steps_needed(design, opts)
+        errors.append({"code": "E_BUDGET", "field": "replay.physics_dt_s",
+                       "message": f"物理校核需要 {n} 步，超过上限 {MAX_PHYSICS_STEPS} 步；请增大物理步长 "
+                                  f"replay.physics_dt_s 或缩短 settle_s。",
+                       "message_en": f"the replay needs {n} physics steps, more than the {MAX_PHYSICS_STEPS} "
+                                     f"allowed; raise replay.physics_dt_s or shorten settle_s."})
     if errors:
         return invalid_input(errors), None
     result = run(dataclasses.replace(design, stride=1))
@@ -132,9 +141,10 @@ def replay_with_states(doc: Any, **options: Any) -> tuple[dict[str, Any], np.nda
 
 
 def steps_needed(d: Design, opts: dict[str, Any]) -> int:
-    """Physics steps of one replay (settling plus the cycle)."""
-    pdt = opts["physics_dt_s"]
-    return int(round(opts["settle_s"] / pdt)) + int(round(4 * (d.T_su + d.T_sw) / pdt))
+    """Physics steps of one replay (settling plus the cycle), with the step of :func:`build`."""
+    ratio = max(1, int(round(d.dt / opts["physics_dt_s"])))
+    n_plan = 4 * (int(round(d.T_su / d.dt)) + int(round(d.T_sw / d.dt)))
+    return int(round(opts["settle_s"] * ratio / d.dt)) + n_plan * ratio
 
 
 def build(d: Design, motion: PlannedMotion, opts: dict[str, Any]):
@@ -248,8 +258,12 @@ def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any], opt
     feet = sens[:, 31:43].reshape(n, 4, 3)
     contact = sens[:, 43:59].reshape(n, 4, 4)
     plate_contact = sens[:, 59] > 0.5
-    torque = sens[:, 60:68].reshape(n, 4, 2)
     joints = sens[:, 68:76].reshape(n, 4, 2)
+    # the torque the motor passes to its link: actuator force less the armature's own I_a q̈
+    mp = mass_properties(d)
+    armature = servo_gains(d, mp, inertias(d, mp), opts["servo_hz"], opts["servo_damping"])[:, 2]
+    _, q_dd = gait.central_differences(np.concatenate([joints[:1], joints, joints[-1:]]), d.dt)
+    torque = sens[:, 60:68].reshape(n, 4, 2) - armature * q_dd
     foot_r = opts["foot_radius_mm"] / MM
 
     # attitude: pitch φ (nose-up, SPEC §3.2), roll (left side up), tilt from the planned plate normal
@@ -281,7 +295,6 @@ def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any], opt
     mu = d.mu if opts["mu"] is None else opts["mu"]
     a_slide = d.g * (math.sin(d.theta) - mu * math.cos(d.theta))  # a free slide's acceleration
     t_total = motion.t[-1] + opts["settle_s"]
-    mp = mass_properties(d)
 
     # the textbook and E1/E4 values, defined up to the evaluated samples (a fall stops them)
     ts, ext = result["timeseries"], result["extensions"]["timeseries"]
