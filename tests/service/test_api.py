@@ -105,3 +105,19 @@ def test_request_validation_errors_are_bilingual(client):
     assert r.status_code == 422
     err = r.json()["errors"][0]
     assert err["field"] == "student_name" and err["message"] and err["message_en"]
+
+
+def test_replay_endpoint_slides_then_walks_with_mu(client):
+    """POST /api/replays: §7.2 slides with μ = 0.1 and walks with the what-if μ = 0.6; bad options are 422."""
+    doc = example("example2_centre_column")
+    r = client.post("/api/replays", json={"input": doc, "options": {"out_dt_s": 1.0}})
+    assert r.status_code == 200
+    body = r.json()
+    assert body["status"] == "completed" and body["replay"]["summary"]["verdict"] == "slides"
+    assert len(body["replay"]["timeseries"]["t_s"]) == 81
+    r = client.post("/api/replays", json={"input": doc, "options": {"mu": 0.6, "out_dt_s": 1.0}})
+    assert r.status_code == 200 and r.json()["replay"]["summary"]["verdict"] == "walks"
+    r = client.post("/api/replays", json={"input": doc, "options": {"mu": 7}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "replay.mu"
+    r = client.post("/api/replays", json={"input": {**doc, "slope_deg": 99}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "slope_deg"

@@ -55,6 +55,23 @@ async def create_simulation(request: Request) -> Response:
     return _json(result, 422 if result.get("status") == "invalid_input" else 200)
 
 
+@router.post("/replays", tags=["simulation"],
+             responses={200: {"content": {JSON: {"schema": {"type": "object", "description":
+                 "{schema_version, status, replay}: the replay section of docs/result.schema.json"}}}},
+                 422: {"model": schemas.InvalidInput}})
+async def create_replay(body: schemas.ReplayRequest) -> Response:
+    """The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+
+    Never part of the grade. The cost is bounded by the replay's physics-step budget (E_BUDGET);
+    an unreachable plan has ``replay = null``.
+    """
+    result = await run_in_threadpool(quadlab.replay, body.input, **body.options)
+    if result.get("status") == "invalid_input":
+        return _json(result, 422)
+    return _json({"schema_version": result["schema_version"], "status": result["status"],
+                  "replay": result["replay"]})
+
+
 # --- classes -------------------------------------------------------------------------------------
 
 @router.post("/classes", status_code=201, response_model=schemas.ClassCreated, tags=["teachers"],

@@ -41,6 +41,8 @@ class TeacherSettings(_Body):
     dt_s: float | None = None
     s_ref: float | None = None
     rel_tol: float | None = Field(default=None, gt=0, le=0.1, description="relative tolerance of numeric answers")
+    physics_check: bool | None = Field(default=None, description="show the physics-check (MuJoCo replay) panel "
+                                       "after the walk; null or true shows it, false hides it")
 
 
 class ClassCreate(_Body):
@@ -145,6 +147,11 @@ class StepSave(_Body):
     inputs: dict[str, Any] = Field(default_factory=dict)
     result: dict[str, Any] | None = None
     started_at: datetime | None = None
+
+
+class ReplayRequest(_Body):
+    input: dict[str, Any] = Field(description="SPEC §2.1 input document")
+    options: dict[str, Any] = Field(default_factory=dict, description="options of quadlab.replay (docs/model.md)")
 
 
 class RunRequest(_Body):

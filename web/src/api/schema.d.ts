@@ -263,6 +263,29 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/replays": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Replay
+         * @description The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+         *
+         *     Never part of the grade. The cost is bounded by the replay's physics-step budget (E_BUDGET);
+         *     an unreachable plan has ``replay = null``.
+         */
+        post: operations["create_replay_api_replays_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/simulations": {
         parameters: {
             query?: never;
@@ -664,6 +687,23 @@ export interface components {
             /** Unit */
             unit: string | null;
         };
+        /** ReplayRequest */
+        ReplayRequest: {
+            /**
+             * Input
+             * @description SPEC §2.1 input document
+             */
+            input: {
+                [key: string]: unknown;
+            };
+            /**
+             * Options
+             * @description options of quadlab.replay (docs/model.md)
+             */
+            options?: {
+                [key: string]: unknown;
+            };
+        };
         /** RunRequest */
         RunRequest: {
             /**
@@ -789,6 +829,11 @@ export interface components {
             gait?: {
                 [key: string]: unknown;
             } | null;
+            /**
+             * Physics Check
+             * @description show the physics-check (MuJoCo replay) panel after the walk; null or true shows it, false hides it
+             */
+            physics_check?: boolean | null;
             /**
              * Rel Tol
              * @description relative tolerance of numeric answers
@@ -1511,6 +1556,39 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    create_replay_api_replays_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ReplayRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InvalidInput"];
                 };
             };
         };
