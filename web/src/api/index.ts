@@ -85,3 +85,16 @@ export async function loadDesign(code: string): Promise<{ code: string; design: 
   const d = await unwrap(http.GET("/api/designs/{code}", { params: { path: { code } } }));
   return { code: d.code, design: d.document as unknown as InputDocument };
 }
+
+/** POST /api/replays: the physics check (issue 11) — the planned gait replayed in MuJoCo. */
+export async function replayDesign(
+  input: Record<string, unknown>,
+  options: Record<string, number>,
+): Promise<{ status: string; replay: Record<string, unknown> | null } | { errors: FieldError[] }> {
+  const { data, error, response } = await http.POST("/api/replays", { body: { input, options } as never });
+  if (response.status === 422 && error && "errors" in (error as object)) {
+    return { errors: (error as { errors: FieldError[] }).errors };
+  }
+  if (!response.ok || !data) throw toError(response.status, error);
+  return data as unknown as { status: string; replay: Record<string, unknown> | null };
+}

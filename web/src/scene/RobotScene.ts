@@ -18,6 +18,7 @@ import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js'
 
 import { declutterOffsets, type ScreenBox } from './declutter'
 import { dirToView } from './frame'
+import { GhostRobot, type GhostSeries } from './ghost'
 import { type Annotations, domLabel, RobotRig, type RigOptions } from './rig'
 import type { DesignInput, ResultDocument } from './types'
 
@@ -198,6 +199,18 @@ export class RobotScene {
     this.declutterLabels()
   }
 
+  /** The replayed robot of the physics check drawn over the plan (null removes it). */
+  ghost: GhostRobot | null = null
+
+  setGhost(series: GhostSeries | null, t = 0): void {
+    this.ghost?.dispose()
+    this.ghost = null
+    if (!series || this.disposed) return
+    this.ghost = new GhostRobot(series)
+    this.ghost.setTime(t)
+    this.scene.add(this.ghost.object)
+  }
+
   /** Rename the instrument labels (language switch); their sizes are measured again. */
   setInstrumentNames(names: Record<string, string>): void {
     this.rig.setInstrumentNames(names)
@@ -237,6 +250,7 @@ export class RobotScene {
   dispose(): void {
     if (this.disposed) return
     this.disposed = true
+    this.ghost?.dispose()
     this.controls.dispose()
     this.rig.dispose()
     this.scene.traverse((obj) => {

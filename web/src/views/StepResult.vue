@@ -15,6 +15,8 @@ const r = computed(() => state.result);
 const fallTime = computed(() => r.value?.summary.first_exit?.t_s ?? r.value?.summary.unreachable?.t_s);
 const stab = computed(() => (r.value?.status === "completed" ? r.value.summary.score.stability_points_rounded : 0));
 const total = computed(() => state.finished?.grade ?? null);
+// the class setting `physics_check: false` hides the physics-check panel (issue 11)
+const physicsCheck = computed(() => (state.attemptState?.teacher_settings as Record<string, unknown> | undefined)?.physics_check !== false);
 </script>
 
 <template>
@@ -27,7 +29,7 @@ const total = computed(() => state.finished?.grade ?? null);
     <template v-if="r.status !== 'completed'">
       <RunOutcome :result="r" />
       <h3 data-testid="instant-heading">{{ r.status === "unreachable" ? $t("result.atUnreachable") : $t("result.atInstant") }}</h3>
-      <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" />
+      <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" :physics-check="physicsCheck" />
     </template>
     <template v-else>
       <table class="grade" data-testid="grade-table">

@@ -1,10 +1,14 @@
 <script setup lang="ts">
 import WalkSlot from "../components/common/WalkSlot.vue";
+import { computed } from "vue";
 import { state } from "../stores/experiment";
+
+// the class setting `physics_check: false` hides the physics-check panel (issue 11)
+const physicsCheck = computed(() => (state.attemptState?.teacher_settings as Record<string, unknown> | undefined)?.physics_check !== false);
 </script>
 
 <template>
   <section class="step" v-if="state.result">
-    <WalkSlot :result="state.result" :design="state.doc" mode="walk" />
+    <WalkSlot :result="state.result" :design="state.doc" mode="walk" :physics-check="physicsCheck" />
   </section>
 </template>

@@ -5,7 +5,7 @@ import { defineAsyncComponent, h, type Component } from "vue";
 import type { InputDocument } from "../../model/document";
 import type { ResultDoc } from "../../model/result";
 
-defineProps<{ result: ResultDoc; design: InputDocument; mode?: "walk" | "pose"; highlightTime?: number }>();
+defineProps<{ result: ResultDoc; design: InputDocument; mode?: "walk" | "pose"; highlightTime?: number; physicsCheck?: boolean }>();
 
 const modules = import.meta.glob("../walk/WalkPanel.vue");
 const loader = modules["../walk/WalkPanel.vue"];
@@ -17,6 +17,6 @@ const Panel: Component = loader
 
 <template>
   <div class="walk-slot" data-testid="walk-slot">
-    <component :is="Panel" :result="result" :design="design" :mode="mode ?? 'walk'" :highlight-time="highlightTime" />
+    <component :is="Panel" :result="result" :design="design" :mode="mode ?? 'walk'" :highlight-time="highlightTime" :physics-check="physicsCheck ?? true" />
   </div>
 </template>

@@ -16,13 +16,14 @@ import { RobotScene } from '../../scene/RobotScene'
 import type { DesignInput, ResultDocument } from '../../scene/types'
 import { formatNumber } from '../../model/units'
 import { SPEEDS } from './messages'
+import PhysicsCheck, { type ReplaySection } from './PhysicsCheck.vue'
 import PlanTable from './PlanTable.vue'
 import { advance, type Clock, play } from './playback'
 import WalkPlots from './WalkPlots.vue'
 
 const props = withDefaults(
-  defineProps<{ result: ResultDocument; design?: DesignInput; mode?: 'walk' | 'pose'; highlightTime?: number }>(),
-  { mode: 'walk', design: undefined, highlightTime: undefined },
+  defineProps<{ result: ResultDocument; design?: DesignInput; mode?: 'walk' | 'pose'; highlightTime?: number; physicsCheck?: boolean }>(),
+  { mode: 'walk', design: undefined, highlightTime: undefined, physicsCheck: true },
 )
 const { t, te, locale } = useI18n()
 
@@ -82,6 +83,7 @@ function showIndex(i: number, forcePlots = false) {
   const sc = scene.value
   if (sc) {
     sc.setPose(i)
+    sc.ghost?.setTime(ts.value.t_s[i] ?? 0)
     dirty = true
   }
   if (i !== index.value) index.value = i
@@ -134,6 +136,12 @@ function seek(tt: number) {
   clock = { ...clock, time: clamped }
   time.value = clamped
   showIndex(indexAt(clamped), true)
+}
+
+/** The physics check's replayed robot, drawn as a ghost over the plan (null removes it). */
+function onReplay(r: ReplaySection | null) {
+  scene.value?.setGhost(r ? r.timeseries : null, ts.value.t_s[index.value] ?? 0)
+  dirty = true
 }
 
 function togglePlay() {
@@ -308,6 +316,8 @@ defineExpose({ seek, togglePlay, index, time, scene, plots })
     <template v-if="!isPose">
       <WalkPlots ref="plots" :result="result" :initial-index="index" @seek="seek" />
       <PlanTable :stages="result.summary.stages" :current-stage="currentStage" />
+      <PhysicsCheck v-if="physicsCheck && result.status !== 'unreachable'" :design="design ?? result.input"
+                    :time="time" @replay="onReplay" @seek="seek" />
     </template>
   </section>
 </template>
