@@ -6,7 +6,7 @@
  * cursor, and hands the replayed robot to the 3D view as a ghost (`replay` event). It never
  * changes the grade. Messages are local to this panel (zh-CN default, English).
  */
-import { computed, onBeforeUnmount, ref, shallowRef, watch } from 'vue'
+import { computed, nextTick, onBeforeUnmount, ref, shallowRef, watch } from 'vue'
 import { useI18n } from 'vue-i18n'
 
 import { replayDesign } from '../../api'
@@ -103,7 +103,9 @@ async function run() {
     progress.value = Math.min(0.95, (performance.now() - start) / est)
   }, 100)
   try {
-    const out = await replayDesign(props.design as unknown as Record<string, unknown>, { mu: mu.value, out_dt_s: 0.1 })
+    const asked = mu.value
+    const out = await replayDesign(props.design as unknown as Record<string, unknown>, { mu: asked, out_dt_s: 0.1 })
+    if (asked !== mu.value) pending = true
     if ('errors' in out) {
       error.value = out.errors.map((e) => (en.value ? e.message_en : e.message)).join('; ')
       replay.value = null
@@ -119,11 +121,21 @@ async function run() {
     running.value = false
   }
   emit('replay', replay.value)
+  await nextTick() // the chart's box is laid out only once the verdict is shown
   draw()
+  if (pending) {
+    pending = false
+    void run()
+  }
 }
 
+let pending = false
+
+/** A new μ re-runs the replay (once more after the current one if it is still running). */
 function onMu() {
-  if (replay.value && !running.value) void run()
+  if (!replay.value && !error.value) return
+  if (running.value) pending = true
+  else void run()
 }
 
 function maxSlip(row: (number | null)[]): number {
@@ -140,12 +152,12 @@ function draw() {
   chart.setOption(
     {
       animation: false,
-      grid: { left: 56, right: 56, top: 28, bottom: 28 },
+      grid: { left: 72, right: 56, top: 28, bottom: 28 },
       legend: { top: 0, data: [L.value.slip, L.value.tilt] },
       tooltip: { trigger: 'axis' },
       xAxis: { type: 'value', name: 't [s]', min: 0, max: ts.t_s[ts.t_s.length - 1] },
       yAxis: [
-        { type: 'value', name: 'mm', scale: true },
+        { type: 'value', name: 'mm', scale: true, axisLabel: { formatter: (v: number) => formatNumber(v, { sig: 3 }) } },
         { type: 'value', name: '°', scale: true },
       ],
       series: [
@@ -156,6 +168,7 @@ function draw() {
     },
     true,
   )
+  chart.resize()
   chart.getZr().off('click')
   chart.getZr().on('click', (e: { offsetX: number; offsetY: number }) => {
     const p = chart?.convertFromPixel({ gridIndex: 0 }, [e.offsetX, e.offsetY]) as number[] | undefined
