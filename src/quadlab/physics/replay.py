@@ -251,6 +251,7 @@ def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any], opt
     """
     n = len(motion.t)
     t_hat, _, n_hat = slope_axes(d.theta)
+    # columns in the order of the MJCF's <sensor> block (physics/model.py::mjcf)
     O = sens[:, 0:3]
     R = _rotation(sens[:, 3:7])
     hips = sens[:, 7:19].reshape(n, 4, 3)
@@ -270,7 +271,6 @@ def replay_section(d: Design, motion: PlannedMotion, result: dict[str, Any], opt
     pitch = np.degrees(np.arcsin(np.clip(R[:, 2, 0], -1.0, 1.0)))
     roll = np.degrees(np.arctan2(R[:, 2, 1], R[:, 2, 2]))
     tilt = np.degrees(np.arccos(np.clip(R[:, :, 2] @ n_hat, -1.0, 1.0)))
-    # a knee or hip below the ground is a body contact, as the plate touching it
     # a hip below the ground is a body contact too; a knee there is reported, not judged (the links
     # are drawn, not collided: the plan itself brings a knee within 25 mm of the slope)
     body_contact = plate_contact | ((hips @ n_hat).min(axis=1) < -foot_r)
