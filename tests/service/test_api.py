@@ -105,3 +105,30 @@ def test_request_validation_errors_are_bilingual(client):
     assert r.status_code == 422
     err = r.json()["errors"][0]
     assert err["field"] == "student_name" and err["message"] and err["message_en"]
+
+
+def test_replay_endpoint_slides_then_walks_with_mu(client):
+    """POST /api/replays: §7.2 slides with μ = 0.1 and walks with the what-if μ = 0.6; bad options are 422."""
+    doc = example("example2_centre_column")
+    r = client.post("/api/replays", json={"input": doc, "options": {"out_dt_s": 1.0}})
+    assert r.status_code == 200
+    body = r.json()
+    assert body["status"] == "completed" and body["replay"]["summary"]["verdict"] == "slides"
+    assert len(body["replay"]["timeseries"]["t_s"]) == 81
+    r = client.post("/api/replays", json={"input": doc, "options": {"mu": 0.6, "out_dt_s": 1.0}})
+    assert r.status_code == 200 and r.json()["replay"]["summary"]["verdict"] == "walks"
+    r = client.post("/api/replays", json={"input": doc, "options": {"mu": 7}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "replay.mu"
+    r = client.post("/api/replays", json={"input": {**doc, "slope_deg": 99}})
+    assert r.status_code == 422 and r.json()["errors"][0]["field"] == "slope_deg"
+
+
+def test_class_setting_physics_check_is_a_boolean_echoed_to_attempts(client):
+    """The teacher hides the physics-check panel with settings.physics_check = false (issue 11)."""
+    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"physics_check": False}})
+    assert cls.status_code == 201
+    a = client.post("/api/attempts", json={"student_name": "s", "student_number": "1",
+                                           "class_code": cls.json()["code"]}).json()
+    assert a["teacher_settings"]["physics_check"] is False
+    bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"physics_check": "x"}})
+    assert bad.status_code == 422

@@ -24,6 +24,7 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("GET", "/{path:path}"): (PUBLIC, None),
     ("GET", "/api/health"): (PUBLIC, None),
     ("POST", "/api/simulations"): (PUBLIC, lambda w, a: {**example("example2_centre_column"), "timeseries_stride": 4000}),
+    ("POST", "/api/replays"): ((422,) * 7, {"input": {}, "options": {}}),  # an invalid input costs nothing
     ("POST", "/api/designs"): ((201,) * 7, lambda w, a: example("example2_centre_column")),
     ("GET", "/api/designs/{code}"): (PUBLIC, None),
     ("POST", "/api/session"): ((401,) * 7, {"username": "nobody", "password": "wrong-password"}),

@@ -70,6 +70,24 @@ async def create_simulation(request: Request) -> Response:
                     headers={**simulation.headers(out), **encoding, "Vary": "Accept, Accept-Encoding"})
 
 
+@router.post("/replays", tags=["simulation"], dependencies=[rate_limit("simulations")],
+             responses={200: {"content": {JSON: {"schema": {"type": "object", "description":
+                 "{schema_version, status, replay}: the replay section of docs/result.schema.json"}}}},
+                 422: {"model": schemas.InvalidInput}})
+async def create_replay(request: Request, body: schemas.ReplayRequest) -> Response:
+    """The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+
+    Never part of the grade. It runs in the simulation pool (queue, time limit); its cost is bounded
+    by the replay's physics-step budget (E_BUDGET); an unreachable plan has ``replay = null``.
+    """
+    result = await run_in_threadpool(simulation.replay, body.input, body.options, request.app.state.ops,
+                                     request.headers.get("x-queue-ticket"))
+    if result.get("status") == "invalid_input":
+        return _json(result, 422)
+    return _json({"schema_version": result["schema_version"], "status": result["status"],
+                  "replay": result["replay"]})
+
+
 # --- attempts ------------------------------------------------------------------------------------
 
 @router.post("/attempts", status_code=201, response_model=schemas.AttemptCreated, tags=["attempts"],

@@ -45,6 +45,13 @@ def _work(doc: dict[str, Any], compact: bool = False) -> tuple[dict[str, Any], b
     return light, body
 
 
+def _replay(doc: dict[str, Any], options: dict[str, Any]) -> dict[str, Any]:
+    """In a worker: the physics check (quadlab.replay) of ``doc``."""
+    import quadlab
+
+    return quadlab.replay(doc, **options)
+
+
 def _full(doc: dict[str, Any]) -> dict[str, Any]:
     """In a worker: the whole result document (numpy arrays), for answer keys."""
     import quadlab
@@ -209,6 +216,12 @@ class SimulationPool:
         JSON, or the compact plot view when ``compact``."""
         (light, body), waited = self._run(_work, (doc, compact), samples, ticket)
         return Outcome(light, body, waited)
+
+    def replay(self, doc: dict[str, Any], options: dict[str, Any], samples: int,
+               ticket: str | None = None) -> dict[str, Any]:
+        """The physics check of ``doc`` in a worker; ``samples`` is its cost in engine samples."""
+        out, _ = self._run(_replay, (doc, options), samples, ticket)
+        return out
 
     def simulate_full(self, doc: dict[str, Any], samples: int) -> dict[str, Any]:
         """The whole result document of ``doc`` (numpy arrays), computed in a worker."""

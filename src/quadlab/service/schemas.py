@@ -112,6 +112,8 @@ class TeacherSettings(_Body):
     s_ref: float | None = None
     rel_tol: float | None = Field(default=None, gt=0, le=0.1, description="relative tolerance of numeric answers")
     graded_dt_s: float | None = Field(default=None, description="Δt of the runs that count (default 0.01 s)")
+    physics_check: bool | None = Field(default=None, description="show the physics-check (MuJoCo replay) panel "
+                                       "after the walk; null or true shows it, false hides it")
 
 
 ReleasePolicy = Literal["after_each_question", "after_finish", "after_release"]
@@ -329,6 +331,11 @@ class StepSave(_Body):
     inputs: BoundedJson = Field(default_factory=dict)
     result: BoundedJson | None = Field(default=None, description="the client's result; kept as client_result")
     started_at: datetime | None = None
+
+
+class ReplayRequest(_Body):
+    input: dict[str, Any] = Field(description="SPEC §2.1 input document")
+    options: dict[str, Any] = Field(default_factory=dict, description="options of quadlab.replay (docs/model.md)")
 
 
 class RunRequest(_Body):

@@ -68,6 +68,25 @@ def simulate_light(doc: dict[str, Any], config: OpsConfig, ticket: str | None = 
     return out
 
 
+# One 1-ms MuJoCo step of the physics check costs about as much CPU as 16 engine samples
+# (benchmarks/bench_replay.py: ≈ 15 µs a step; bench_engine.py: ≈ 0.9 µs a sample).
+REPLAY_SAMPLES_PER_STEP = 16
+
+
+def replay(doc: Any, options: dict[str, Any], config: OpsConfig, ticket: str | None = None) -> dict[str, Any]:
+    """The physics check of ``doc`` (quadlab.replay) in the pool. Its own step budget bounds it
+    (``E_BUDGET`` in its ``invalid_input`` answer, computed in the worker before anything runs)."""
+    from quadlab.physics.replay import MAX_PHYSICS_STEPS, check_options, steps_needed
+
+    design = validate(doc)
+    opts, errors = check_options(options)
+    if isinstance(design, list) or errors:  # the worker answers with every error at no cost
+        steps = 0
+    else:
+        steps = min(steps_needed(design, opts), MAX_PHYSICS_STEPS)
+    return pool_of(config).replay(doc, options, steps * REPLAY_SAMPLES_PER_STEP, ticket)
+
+
 def simulate_full(doc: dict[str, Any], config: OpsConfig) -> dict[str, Any]:
     """The whole result document (numpy arrays) of ``doc``, computed in the pool, within the budget."""
     prepared = prepare(doc, config)

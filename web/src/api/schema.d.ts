@@ -638,6 +638,29 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/replays": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Replay
+         * @description The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+         *
+         *     Never part of the grade. It runs in the simulation pool (queue, time limit); its cost is bounded
+         *     by the replay's physics-step budget (E_BUDGET); an unreachable plan has ``replay = null``.
+         */
+        post: operations["create_replay_api_replays_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/session": {
         parameters: {
             query?: never;
@@ -1491,6 +1514,23 @@ export interface components {
              */
             workers: number;
         };
+        /** ReplayRequest */
+        ReplayRequest: {
+            /**
+             * Input
+             * @description SPEC §2.1 input document
+             */
+            input: {
+                [key: string]: unknown;
+            };
+            /**
+             * Options
+             * @description options of quadlab.replay (docs/model.md)
+             */
+            options?: {
+                [key: string]: unknown;
+            };
+        };
         /** RosterResult */
         RosterResult: {
             /** Students */
@@ -1705,6 +1745,11 @@ export interface components {
              * @description Δt of the runs that count (default 0.01 s)
              */
             graded_dt_s?: number | null;
+            /**
+             * Physics Check
+             * @description show the physics-check (MuJoCo replay) panel after the walk; null or true shows it, false hides it
+             */
+            physics_check?: boolean | null;
             /**
              * Rel Tol
              * @description relative tolerance of numeric answers
@@ -3822,6 +3867,39 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    create_replay_api_replays_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ReplayRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InvalidInput"];
                 };
             };
         };

@@ -37,6 +37,7 @@ async function loadClass() {
     cls.value = await Acc.getClass(code.value);
     form.settings = settingsForm(cls.value.settings);
     Object.assign(policy, policyOf(cls.value));
+    physicsCheck.value = (cls.value.settings as Record<string, unknown> | null)?.physics_check !== false;
   } catch (e) {
     top.set(e);
   }
@@ -136,6 +137,8 @@ const form = reactive({ settings: settingsForm(null) });
 const policy = reactive({ release_policy: "after_release" as Acc.ReleasePolicy, counting: "best" as Acc.Counting, max_attempts: "", opens_at: "", closes_at: "" });
 const settingErrs = useFormErrors([...SETTING_FIELDS.map((f) => f.field), "release_policy", "counting", "max_attempts", "opens_at", "closes_at"]);
 const liveErrors = computed(() => validateSettings(form.settings));
+// the physics-check panel (MuJoCo replay, never graded) is shown unless the class hides it
+const physicsCheck = ref(true);
 const saved = ref(false);
 const localInput = (iso: string | null) => {
   if (!iso) return "";
@@ -167,7 +170,7 @@ async function saveSettings() {
   const toIso = (v: string) => (v ? new Date(v).toISOString() : null);
   try {
     cls.value = await Acc.updateClass(code.value, {
-      settings: settingsBody(form.settings),
+      settings: { ...settingsBody(form.settings), ...(physicsCheck.value ? {} : { physics_check: false }) },
       release_policy: policy.release_policy,
       counting: policy.counting,
       max_attempts: policy.max_attempts.trim() === "" ? null : Number(policy.max_attempts),
@@ -398,6 +401,14 @@ onBeforeUnmount(() => {
                 </td>
                 <td>–</td>
                 <td>{{ $t("teacher.policy.noLimit") }}</td>
+              </tr>
+              <tr>
+                <th>{{ $t("teacher.physicsCheck") }} <small class="muted">physics_check</small></th>
+                <td>
+                  <label><input v-model="physicsCheck" type="checkbox" data-testid="setting-physics_check" /> {{ $t("teacher.physicsCheckShown") }}</label>
+                </td>
+                <td>–</td>
+                <td>{{ $t("teacher.physicsCheckShown") }}</td>
               </tr>
               <tr v-for="f in SETTING_FIELDS" :key="f.field">
                 <th>{{ $t(`teacher.fields.${tid(f.field)}`) }} <small class="muted">{{ f.field }}</small></th>
