@@ -1906,8 +1906,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -1967,8 +1967,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2028,8 +2028,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2098,8 +2098,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2159,8 +2159,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2220,8 +2220,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 question_id: string;
@@ -2295,8 +2295,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2371,8 +2371,8 @@ export interface operations {
                 timeseries_stride?: number;
             };
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 run_id: number;
@@ -2433,8 +2433,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 number: number;
@@ -2508,8 +2508,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 number: number;
