@@ -62,6 +62,9 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", ATTEMPT + "/runs"): ((401, 403, 409, 403, 403, 403, 403), {}),  # allowed, but step 9 not reached
     ("POST", ATTEMPT + "/questions/{question_id}/answer"): ((401, 403, 409, 403, 403, 403, 403), {"answer": 1.0}),
     ("POST", ATTEMPT + "/finish"): ((401, 403, 409, 403, 403, 403, 403), None),
+    # ilab-x (service/ilab.py): the login is off in the test app; the upload state for the teacher and admins
+    ("GET", "/ilab"): ((404,) * 7, None),
+    ("GET", ATTEMPT + "/ilab"): ((401, 403, 403, 403, 200, 403, 200), None),
 }
 
 
