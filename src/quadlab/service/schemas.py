@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from quadlab.service.budgets import BoundedJson
+
 
 class _Body(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -324,8 +326,8 @@ class AttemptCreated(AttemptState):
 
 
 class StepSave(_Body):
-    inputs: dict[str, Any] = Field(default_factory=dict)
-    result: dict[str, Any] | None = Field(default=None, description="the client's result; kept as client_result")
+    inputs: BoundedJson = Field(default_factory=dict)
+    result: BoundedJson | None = Field(default=None, description="the client's result; kept as client_result")
     started_at: datetime | None = None
 
 
@@ -350,6 +352,21 @@ class OptionView(BaseModel):
     latex: str
 
 
+class ParameterView(BaseModel):
+    name: str
+    symbol: str = Field(description="LaTeX symbol")
+    value: float | str = Field(description="the printed value (a text for a stem choice such as x or z)")
+    unit: str
+
+
+class GivenView(BaseModel):
+    symbol: str = Field(description="LaTeX symbol")
+    label_zh: str
+    label_en: str
+    value: float = Field(description="a value of the student's own design or run, never the key")
+    unit: str
+
+
 class QuestionView(BaseModel):
     id: str
     position: int
@@ -363,6 +380,9 @@ class QuestionView(BaseModel):
     prompt_en: str
     unit: str | None
     options: list[OptionView]
+    parameters: list[ParameterView] = Field(default_factory=list, description="this attempt's drawn parameters")
+    givens: list[GivenView] = Field(default_factory=list, description="the student's own values the question needs")
+    ready: bool = Field(default=True, description="false while the design is not valid (prompt with symbols)")
     submitted: bool
     answer: float | str | None = None
     points: int | None = None

@@ -1,6 +1,7 @@
 // The one place the front end talks to the service (JSON API under /api), through the client
 // generated from the OpenAPI schema.
 import { ApiError, http, toError, unwrap, type Schemas } from "./client";
+import { ticketDone, ticketHeaders } from "./queue";
 import type { InputDocument } from "../model/document";
 import type { ResultDoc } from "../model/result";
 import type { FieldError } from "../model/validate";
@@ -11,16 +12,20 @@ export type AnswerResult = Schemas["AnswerResult"];
 export type AttemptState = Schemas["AttemptState"];
 export type RunResponse = Omit<Schemas["RunResponse"], "result"> & { result: ResultDoc };
 
+/** An attempt: a guest's carries its token, an enrolled student's is authorised by the session. */
 export interface AttemptInfo {
   id: string;
-  token: string;
+  token: string | null;
 }
 
-const hdr = (a: AttemptInfo) => ({ "x-attempt-token": a.token });
+// a guest's token, else nothing (the session cookie authorises the student's own attempt)
+const hdr = (a: AttemptInfo): { "X-Attempt-Token"?: string } => (a.token ? { "X-Attempt-Token": a.token } : {});
 
 /** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/simulations", { body: doc as unknown as Record<string, never> });
+  const { data, error, response } = await http
+    .POST("/api/simulations", { body: doc as unknown as Record<string, never>, headers: ticketHeaders() })
+    .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
     return { errors: (error as { errors: FieldError[] }).errors };
   }
@@ -28,9 +33,12 @@ export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc 
   return { result: data as unknown as ResultDoc };
 }
 
-export async function createAttempt(body: Schemas["AttemptCreate"]): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
-  const s = await unwrap(http.POST("/api/attempts", { body }));
-  return { id: s.attempt_id, token: s.attempt_token, state: s };
+/** POST /api/attempts: a guest's (name and number, no class) or the logged-in student's (their class). */
+export async function createAttempt(
+  body: { class_code: string } | { student_name: string; student_number: string; class_code: null },
+): Promise<AttemptInfo & { state: Schemas["AttemptCreated"] }> {
+  const s = await unwrap(http.POST("/api/attempts", { body: body as Schemas["AttemptCreate"] }));
+  return { id: s.attempt_id, token: s.attempt_token ?? null, state: s };
 }
 
 export const getAttempt = (a: AttemptInfo) =>
@@ -49,10 +57,13 @@ export const saveStep = (a: AttemptInfo, number: number, inputs: Record<string, 
 
 /** POST /api/attempts/{id}/runs: simulate the attempt's saved design (and record the run). */
 export async function runAttempt(a: AttemptInfo, stride: number): Promise<RunResponse | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/attempts/{attempt_id}/runs", {
-    params: { path: { attempt_id: a.id }, header: hdr(a) },
-    body: { timeseries_stride: stride },
-  });
+  const { data, error, response } = await http
+    .POST("/api/attempts/{attempt_id}/runs", {
+      params: { path: { attempt_id: a.id }, header: hdr(a) },
+      body: { timeseries_stride: stride },
+      headers: ticketHeaders(),
+    })
+    .finally(ticketDone);
   if (response.status === 422 && error && "errors" in (error as object)) {
     const errs = (error as { errors: FieldError[] }).errors;
     if (errs.every((e) => e.field)) return { errors: errs };

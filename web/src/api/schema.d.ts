@@ -304,6 +304,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/bandwidth": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Bandwidth
+         * @description ``bytes`` of incompressible data, never cached: the client times the download.
+         */
+        get: operations["bandwidth_api_bandwidth_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/claims": {
         parameters: {
             query?: never;
@@ -554,6 +574,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/queue": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Queue Status
+         * @description The simulation queue of this instance; with ``ticket`` (the ``X-Queue-Ticket`` a waiting
+         *     simulation request sent) its place and expected wait.
+         */
+        get: operations["queue_status_api_queue_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/session": {
         parameters: {
             query?: never;
@@ -629,6 +670,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -646,6 +692,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -656,6 +707,12 @@ export interface components {
             prompt_zh: string;
             /** Quiz Points */
             quiz_points: number | null;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /** Recorded */
             recorded: boolean;
             /**
@@ -1105,6 +1162,25 @@ export interface components {
             /** Student Number */
             student_number: string;
         };
+        /** GivenView */
+        GivenView: {
+            /** Label En */
+            label_en: string;
+            /** Label Zh */
+            label_zh: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description a value of the student's own design or run, never the key
+             */
+            value: number;
+        };
         /** Gradebook */
         Gradebook: {
             /** Code */
@@ -1235,6 +1311,23 @@ export interface components {
             /** Latex */
             latex: string;
         };
+        /** ParameterView */
+        ParameterView: {
+            /** Name */
+            name: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description the printed value (a text for a stem choice such as x or z)
+             */
+            value: number | string;
+        };
         /** PasswordBody */
         PasswordBody: {
             /** Password */
@@ -1255,6 +1348,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -1272,6 +1370,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -1280,6 +1383,12 @@ export interface components {
             prompt_en: string;
             /** Prompt Zh */
             prompt_zh: string;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /**
              * Reference
              * @description only after submission, once released
@@ -1299,6 +1408,43 @@ export interface components {
             submitted_at?: string | null;
             /** Unit */
             unit: string | null;
+        };
+        /** QueueStatus */
+        QueueStatus: {
+            /**
+             * Capacity
+             * @description simulations that may wait before a new one is refused (503)
+             */
+            capacity: number;
+            /**
+             * Expected Wait S
+             * @description expected seconds before the ticket's (or a new) simulation starts
+             */
+            expected_wait_s: number;
+            /**
+             * Place
+             * @description 1 = next to run; 0 = running; null = unknown ticket or none given
+             */
+            place: number | null;
+            /** Running */
+            running: number;
+            /**
+             * Seconds Per Sample
+             * @description moving average of measured simulation time per sample [s]
+             */
+            seconds_per_sample: number;
+            /**
+             * Ticket State
+             * @description none | waiting | running: the request carrying this X-Queue-Ticket
+             */
+            ticket_state: string;
+            /** Waiting */
+            waiting: number;
+            /**
+             * Workers
+             * @description simulation processes of this instance
+             */
+            workers: number;
         };
         /** RosterResult */
         RosterResult: {
@@ -1900,6 +2046,15 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_attempt_api_attempts__attempt_id__get: {
@@ -2363,6 +2518,15 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_run_api_attempts__attempt_id__runs__run_id__get: {
@@ -2622,6 +2786,39 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    bandwidth_api_bandwidth_get: {
+        parameters: {
+            query?: {
+                /** @description payload size [B], at most 4 MiB */
+                bytes?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "application/octet-stream": unknown;
                 };
             };
             /** @description Validation Error */
@@ -3304,6 +3501,15 @@ export interface operations {
                     "application/json": components["schemas"]["InvalidInput"];
                 };
             };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_design_api_designs__code__get: {
@@ -3422,6 +3628,37 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    queue_status_api_queue_get: {
+        parameters: {
+            query?: {
+                ticket?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueStatus"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
@@ -3571,6 +3808,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["InvalidInput"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };
