@@ -154,6 +154,12 @@ test("enrol, resume, release, export XLSX, replay", async ({ browser }) => {
   await sp2.goto(`/attempt/${attemptId}/step/5`);
   await expect(title(sp2)).toHaveText(/^5\. /);
   await expect(sp2.getByTestId("field-legs-section-b_mm")).toHaveValue("38");
+  // the home page offers the attempt in progress (a new one would abandon it)
+  await sp2.getByTestId("nav-home").click();
+  await expect(title(sp2)).toHaveText(/^1\. /);
+  await sp2.getByTestId("btn-continue").click();
+  await expect(title(sp2)).toHaveText(/^9\. /);
+  await expect(sp2).toHaveURL(new RegExp(`/attempt/${attemptId}/step/9$`));
   await sp2.goto(`/attempt/${attemptId}/step/7`);
   await expect(sp2.getByTestId("recorded")).toHaveCount(3);
   await s2shots.take("step7-before-release");

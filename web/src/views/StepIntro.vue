@@ -1,8 +1,20 @@
 <script setup lang="ts">
-import { ref } from "vue";
+import { onMounted, ref } from "vue";
+import * as Acc from "../api/accounts";
 import { loadShared, state } from "../stores/experiment";
 import { formatRoute, navigate, type Route } from "../router";
 import { session } from "../stores/session";
+
+// an enrolled student with an attempt in progress is offered it (a new one would abandon it)
+const inProgress = ref<Acc.AttemptSummary | null>(null);
+onMounted(async () => {
+  if (session.user?.role !== "student" || state.attempt) return;
+  try {
+    inProgress.value = (await Acc.myAttempts()).find((a) => a.status === "in_progress") ?? null;
+  } catch {
+    /* the list is a convenience: the introduction works without it */
+  }
+});
 
 function go(e: MouseEvent, r: Route) {
   e.preventDefault();
@@ -41,7 +53,14 @@ if (code.value) void load();
     <p v-if="state.enrolledClass" class="banner" data-testid="enrolled-class">
       {{ $t("acc.enrolled", { name: session.class?.name ?? state.enrolledClass, code: state.enrolledClass, number: state.student.number }) }}
     </p>
-    <p v-else class="banner" data-testid="guest-note">
+    <p v-if="inProgress && !state.attempt" class="banner" data-testid="in-progress">
+      {{ $t("acc.inProgress") }}
+      <button type="button" class="primary" data-testid="btn-continue" @click="navigate({ name: 'attempt', id: inProgress.attempt_id, step: Math.min(inProgress.next_step, 13) })">
+        {{ $t("acc.continue") }}
+      </button>
+      <small class="muted">{{ $t("acc.newAttemptWarn") }}</small>
+    </p>
+    <p v-else-if="!state.enrolledClass" class="banner" data-testid="guest-note">
       {{ $t("acc.guest") }} {{ $t("acc.guestOr") }}
       <a :href="formatRoute({ name: 'login' })" data-testid="intro-login" @click="go($event, { name: 'login' })">{{ $t("acc.login") }}</a>
       {{ $t("acc.or") }}
