@@ -50,6 +50,7 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", "/api/classes/{code}/roster"): (WRITE_CLASS, {"students": [{"student_number": "2024100", "name": "王五"}]}),
     ("POST", "/api/classes/{code}/students/{student_number}/password-reset"): (WRITE_CLASS, None),
     ("GET", "/api/classes/{code}/gradebook"): (READ_CLASS, None),
+    ("GET", "/api/classes/{code}/attempts"): (READ_CLASS, None),
     ("GET", "/api/audit"): ((401, 401, 403, 403, 200, 200, 200), None),
     ("POST", "/api/attempts"): ((401, 401, 201, 403, 403, 403, 403), lambda w, a: {"class_code": w["code"]}),
     ("GET", "/api/attempts"): ((401, 401, 200, 200, 403, 403, 403), None),

@@ -66,3 +66,33 @@ def test_database_url_resolution(monkeypatch):
     monkeypatch.setenv("DATABASE_URL", "sqlite:///elsewhere.db")
     assert resolve_database_url() == "sqlite:///elsewhere.db"
     assert resolve_database_url("sqlite:///given.db") == "sqlite:///given.db"
+
+
+def test_migration_0002_keeps_the_classes_and_attempts_of_0001(database_url):
+    """Rows of 0001 survive 0002: a disabled owner `legacy`, a join code, quiz points summed."""
+    from sqlalchemy import text
+
+    db.upgrade(database_url, "0001")
+    engine = db.make_engine(database_url)
+    try:
+        with engine.begin() as conn:
+            conn.execute(text("INSERT INTO classes (code, name, teacher_name, teacher_token_hash, settings, created_at) "
+                              "VALUES ('ABC234', '1 班', '王老师', 'x', '{}', '2026-12-01 08:00:00')"))
+            cid = conn.execute(text("SELECT id FROM classes")).scalar_one()
+            conn.execute(text("INSERT INTO attempts (id, token_hash, student_name, student_number, class_id, seed, status, "
+                              "next_step, created_at) VALUES ('00000000-0000-4000-8000-000000000001', 'h', '张三', "
+                              "'2024001', :c, 7, 'in_progress', 8, '2026-12-01 09:00:00')"), {"c": cid})
+            for pos, pts in ((1, 5), (2, 0), (3, 5)):
+                conn.execute(text("INSERT INTO attempt_questions (attempt_id, position, question_id, step_number, points) "
+                                  "VALUES ('00000000-0000-4000-8000-000000000001', :p, :q, 7, :pts)"),
+                             {"p": pos, "q": f"q{pos}", "pts": pts})
+        db.upgrade(database_url)
+        with engine.connect() as conn:
+            owner, join_code, policy = conn.execute(text("SELECT owner_id, join_code, release_policy FROM classes")).one()
+            user = conn.execute(text("SELECT username, disabled FROM users WHERE id = :i"), {"i": owner}).one()
+            quiz = conn.execute(text("SELECT quiz_points FROM attempts")).scalar_one()
+        assert tuple(user) == ("legacy", True) and len(join_code) == 8 and policy == "after_finish"
+        assert quiz == 10
+        assert _diff(engine) == []
+    finally:
+        engine.dispose()

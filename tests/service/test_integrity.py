@@ -294,6 +294,8 @@ def test_teacher_reads_an_attempt_and_its_run_replay(app):
     cls = people.new_class(t)
     s = Student(people.enrolled(app, cls), class_code=cls["code"])
     _complete(s, example(EX2))
+    listed = t.get(f"/api/classes/{cls['code']}/attempts?student_number=2024001").json()
+    assert [a["attempt_id"] for a in listed] == [s.id] and listed[0]["status"] == "finished"
     state = t.get(s.url()).json()
     assert state["quiz_points"] is not None and state["released"] is True, "the teacher sees the points"
     run_id = state["runs_list"][0]["id"]

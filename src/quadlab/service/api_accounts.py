@@ -216,6 +216,20 @@ def reset_student_password(student_number: str, cls: OwnClass, principal: StaffU
     return {"student_number": student_number.strip(), "claim_code": code}
 
 
+@router.get("/classes/{code}/attempts", response_model=list[schemas.AttemptSummary], tags=["teachers"],
+            responses={401: E401, 403: E403, 404: E404})
+def class_attempts(cls: ReadClass, session: SessionDep,
+                   student_number: str | None = Query(None, max_length=64)) -> list[dict[str, Any]]:
+    """Every attempt of the class (abandoned ones included), newest first; open one with /api/attempts/{id}."""
+    from quadlab.service import services
+    from quadlab.service.models import Attempt
+
+    query = select(Attempt).where(Attempt.class_id == cls.id).order_by(Attempt.created_at.desc())
+    if student_number:
+        query = query.where(Attempt.student_number == student_number.strip())
+    return [services.attempt_summary(a) for a in session.scalars(query)]
+
+
 # --- gradebook -------------------------------------------------------------------------------------
 
 @router.get("/classes/{code}/gradebook", response_model=schemas.Gradebook, tags=["teachers"],
