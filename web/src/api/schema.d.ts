@@ -346,6 +346,26 @@ export interface paths {
         patch: operations["update_class_api_classes__code__patch"];
         trace?: never;
     };
+    "/api/classes/{code}/attempts": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Class Attempts
+         * @description Every attempt of the class (abandoned ones included), newest first; open one with /api/attempts/{id}.
+         */
+        get: operations["class_attempts_api_classes__code__attempts_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/classes/{code}/gradebook": {
         parameters: {
             query?: never;
@@ -1834,8 +1854,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -1895,8 +1915,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -1956,8 +1976,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2026,8 +2046,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2087,8 +2107,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 question_id: string;
@@ -2162,8 +2182,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 attempt_id: string;
@@ -2238,8 +2258,8 @@ export interface operations {
                 timeseries_stride?: number;
             };
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 run_id: number;
@@ -2300,8 +2320,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 number: number;
@@ -2375,8 +2395,8 @@ export interface operations {
         parameters: {
             query?: never;
             header?: {
-                /** @description a guest attempt's token */
-                "X-Attempt-Token"?: string | null;
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
             };
             path: {
                 number: number;
@@ -2767,6 +2787,66 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+        };
+    };
+    class_attempts_api_classes__code__attempts_get: {
+        parameters: {
+            query?: {
+                student_number?: string | null;
+            };
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["AttemptSummary"][];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
                 };
             };
         };
