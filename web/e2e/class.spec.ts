@@ -200,6 +200,15 @@ test("enrol, resume, release, export XLSX, replay", async ({ browser }) => {
   expect(mine[0].attempts).toBe("1");
   expect(book.sheets.length).toBeGreaterThan(1); // a sheet per question
 
+  // every attempt of the student is listed (students tab) and opens; the gradebook opens the counted one
+  await tp.getByTestId("tab-students").click();
+  await tp.getByTestId(`attempts-of-${number}`).click();
+  await expect(tp.getByTestId(`class-attempt-${attemptId}`)).toContainText("进行中");
+  await tp.getByTestId(`open-class-attempt-${attemptId}`).click();
+  await expect(tp.getByTestId("attempt-heading")).toContainText("陈同学");
+  await tp.goBack();
+  await tp.getByTestId("tab-gradebook").click();
+
   // ---- the teacher opens the student's attempt: design, runs replayed in 3D, answers, step record ----
   await tp.getByTestId(`gb-open-${number}`).click();
   await expect(tp.getByTestId("teacher-attempt")).toBeVisible();

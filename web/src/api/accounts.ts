@@ -56,6 +56,8 @@ export const getClass = (code: string) => json<ClassView>(request("GET", `/api/c
 export const updateClass = (code: string, body: ClassBody) => json<ClassView>(request("PATCH", `/api/classes/${enc(code)}`, body));
 export const releaseClass = (code: string) => json<ClassView>(request("POST", `/api/classes/${enc(code)}/release`));
 export const newJoinCode = (code: string) => json<ClassView>(request("POST", `/api/classes/${enc(code)}/join-code`));
+export const classAttempts = (code: string, number?: string) =>
+  json<AttemptSummary[]>(request("GET", `/api/classes/${enc(code)}/attempts${number ? `?student_number=${enc(number)}` : ""}`));
 export const classStudents = (code: string) => json<StudentRow[]>(request("GET", `/api/classes/${enc(code)}/students`));
 export const importRoster = (code: string, csv: string) =>
   json<RosterAnswer>(request("POST", `/api/classes/${enc(code)}/roster`, csv, { "Content-Type": "text/csv; charset=utf-8" }));

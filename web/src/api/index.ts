@@ -18,7 +18,7 @@ export interface AttemptInfo {
 }
 
 // a guest's token, else nothing (the session cookie authorises the student's own attempt)
-const hdr = (a: AttemptInfo): { "X-Attempt-Token"?: string } => (a.token ? { "X-Attempt-Token": a.token } : {});
+const hdr = (a: AttemptInfo): { "x-attempt-token"?: string } => (a.token ? { "x-attempt-token": a.token } : {});
 
 /** POST /api/simulations: the result document, or the field errors of an invalid input (422). */
 export async function simulate(doc: InputDocument): Promise<{ result: ResultDoc } | { errors: FieldError[] }> {

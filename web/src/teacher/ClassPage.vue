@@ -193,6 +193,15 @@ async function loadStudents() {
     rosterErrs.set(e);
   }
 }
+// every attempt of one student (abandoned ones included): the teacher opens any of them
+const attemptsOf = ref<{ number: string; rows: Acc.AttemptSummary[] } | null>(null);
+async function showAttempts(number: string) {
+  try {
+    attemptsOf.value = { number, rows: await Acc.classAttempts(code.value, number) };
+  } catch (e) {
+    rosterErrs.set(e);
+  }
+}
 async function readFile(ev: Event) {
   const f = (ev.target as HTMLInputElement).files?.[0];
   if (f) roster.value = await f.text();
@@ -434,12 +443,30 @@ onBeforeUnmount(() => {
               <td>{{ s.student_number }}</td>
               <td>{{ s.name }}</td>
               <td>{{ s.username }}</td>
-              <td>{{ s.attempts }}</td>
+              <td>
+                <button type="button" class="link" :disabled="!s.attempts" :data-testid="`attempts-of-${s.student_number}`" @click="showAttempts(s.student_number)">{{ s.attempts }}</button>
+              </td>
               <td>{{ s.claimed ? $t("teacher.claimed") : $t("teacher.unclaimed") }}</td>
               <td><button type="button" :data-testid="`reset-${s.student_number}`" @click="resetPassword(s.student_number)">{{ $t("teacher.reset") }}</button></td>
             </tr>
           </tbody>
         </table>
+        <template v-if="attemptsOf">
+          <h3>{{ $t("teacher.attemptsOf", { number: attemptsOf.number }) }}</h3>
+          <table class="grid" data-testid="student-attempts">
+            <tr v-for="a in attemptsOf.rows" :key="a.attempt_id" :data-testid="`class-attempt-${a.attempt_id}`">
+              <td>{{ when(a.created_at) }}</td>
+              <td>{{ $t(`acc.status.${a.status}`) }}</td>
+              <td>{{ $t("acc.stepOf", { n: Math.min(a.next_step, 13) }) }}</td>
+              <td>{{ fmt(a.grade) }}</td>
+              <td>
+                <button type="button" :data-testid="`open-class-attempt-${a.attempt_id}`" @click="navigate({ name: 'teacherAttempt', id: a.attempt_id })">
+                  {{ $t("teacher.gradebook.open") }}
+                </button>
+              </td>
+            </tr>
+          </table>
+        </template>
         <h3>{{ $t("teacher.roster.heading") }}</h3>
         <textarea v-model="roster" rows="6" cols="50" :placeholder="$t('teacher.roster.placeholder')" data-testid="roster-text"></textarea>
         <div class="row">
