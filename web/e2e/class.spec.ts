@@ -154,6 +154,12 @@ test("enrol, resume, release, export XLSX, replay", async ({ browser }) => {
   await sp2.goto(`/attempt/${attemptId}/step/5`);
   await expect(title(sp2)).toHaveText(/^5\. /);
   await expect(sp2.getByTestId("field-legs-section-b_mm")).toHaveValue("38");
+  // the home page offers the attempt in progress (a new one would abandon it)
+  await sp2.getByTestId("nav-home").click();
+  await expect(title(sp2)).toHaveText(/^1\. /);
+  await sp2.getByTestId("btn-continue").click();
+  await expect(title(sp2)).toHaveText(/^9\. /);
+  await expect(sp2).toHaveURL(new RegExp(`/attempt/${attemptId}/step/9$`));
   await sp2.goto(`/attempt/${attemptId}/step/7`);
   await expect(sp2.getByTestId("recorded")).toHaveCount(3);
   await s2shots.take("step7-before-release");
@@ -193,6 +199,15 @@ test("enrol, resume, release, export XLSX, replay", async ({ browser }) => {
   expect(mine[0].name).toBe("陈同学");
   expect(mine[0].attempts).toBe("1");
   expect(book.sheets.length).toBeGreaterThan(1); // a sheet per question
+
+  // every attempt of the student is listed (students tab) and opens; the gradebook opens the counted one
+  await tp.getByTestId("tab-students").click();
+  await tp.getByTestId(`attempts-of-${number}`).click();
+  await expect(tp.getByTestId(`class-attempt-${attemptId}`)).toContainText("进行中");
+  await tp.getByTestId(`open-class-attempt-${attemptId}`).click();
+  await expect(tp.getByTestId("attempt-heading")).toContainText("陈同学");
+  await tp.goBack();
+  await tp.getByTestId("tab-gradebook").click();
 
   // ---- the teacher opens the student's attempt: design, runs replayed in 3D, answers, step record ----
   await tp.getByTestId(`gb-open-${number}`).click();
