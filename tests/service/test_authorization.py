@@ -63,6 +63,8 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", ATTEMPT + "/runs"): ((401, 403, 409, 403, 403, 403, 403), {}),  # allowed, but step 9 not reached
     ("POST", ATTEMPT + "/questions/{question_id}/answer"): ((401, 403, 409, 403, 403, 403, 403), {"answer": 1.0}),
     ("POST", ATTEMPT + "/finish"): ((401, 403, 409, 403, 403, 403, 403), None),
+    ("GET", "/ilab"): ((404,) * 7, None),  # the adapter is off in the tests (test_ilab.py turns it on)
+    ("GET", ATTEMPT + "/ilab"): ((401, 403, 403, 403, 200, 403, 200), None),  # the outbox: teacher, admin
 }
 
 

@@ -52,8 +52,6 @@ def test_a_guest_sees_no_reference_before_finishing(client):
     assert all(q["reference"] is not None and q["points"] is not None for q in after)
 
 
-@pytest.mark.xfail(strict=True, reason="the per-attempt variants (branch `variants`) make this pass; "
-                                       "remove this mark at merge")
 def test_harvested_keys_replayed_into_a_class_attempt_score_no_numeric_point(app, client):
     """Regression: 20 throw-away attempts on the real design gave every numeric key (60/60)."""
     doc = example(EX2)

@@ -143,6 +143,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/attempts/{attempt_id}/ilab": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Attempt Outbox
+         * @description The ilab-x upload of an attempt (state ``none`` when it has none), for the class's teacher or an admin.
+         */
+        get: operations["attempt_outbox_api_attempts__attempt_id__ilab_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/attempts/{attempt_id}/questions": {
         parameters: {
             query?: never;
@@ -599,6 +619,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/ilab": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Ilab Login
+         * @description ilab-x's 我要做实验: exchange ``ticket`` for the user's token, log the user in, redirect to ``/``.
+         */
+        get: operations["ilab_login_ilab_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -609,6 +649,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -626,6 +671,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -636,6 +686,12 @@ export interface components {
             prompt_zh: string;
             /** Quiz Points */
             quiz_points: number | null;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /** Recorded */
             recorded: boolean;
             /**
@@ -1085,6 +1141,25 @@ export interface components {
             /** Student Number */
             student_number: string;
         };
+        /** GivenView */
+        GivenView: {
+            /** Label En */
+            label_en: string;
+            /** Label Zh */
+            label_zh: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description a value of the student's own design or run, never the key
+             */
+            value: number;
+        };
         /** Gradebook */
         Gradebook: {
             /** Code */
@@ -1153,6 +1228,38 @@ export interface components {
              */
             status: "ok";
         };
+        /**
+         * IlabOutboxView
+         * @description An attempt's upload to ilab-x: ``none`` (not an ilab-x user's finished attempt), ``pending``,
+         *     ``data_sent`` (the data accepted, the report not yet) or ``done``.
+         */
+        IlabOutboxView: {
+            /** Created At */
+            created_at?: string | null;
+            /** Data Sent At */
+            data_sent_at?: string | null;
+            /** Last Error */
+            last_error?: string | null;
+            /** Next Try At */
+            next_try_at?: string | null;
+            /** Origin Id */
+            origin_id?: string | null;
+            /** Report Sent At */
+            report_sent_at?: string | null;
+            /**
+             * State
+             * @enum {string}
+             */
+            state: "none" | "pending" | "data_sent" | "done";
+            /**
+             * Tries
+             * @description failures in a row of the current stage
+             * @default 0
+             */
+            tries: number;
+            /** Un */
+            un?: string | null;
+        };
         /** InvalidInput */
         InvalidInput: {
             /** Errors */
@@ -1183,6 +1290,23 @@ export interface components {
             /** Latex */
             latex: string;
         };
+        /** ParameterView */
+        ParameterView: {
+            /** Name */
+            name: string;
+            /**
+             * Symbol
+             * @description LaTeX symbol
+             */
+            symbol: string;
+            /** Unit */
+            unit: string;
+            /**
+             * Value
+             * @description the printed value (a text for a stem choice such as x or z)
+             */
+            value: number | string;
+        };
         /** PasswordBody */
         PasswordBody: {
             /** Password */
@@ -1203,6 +1327,11 @@ export interface components {
             answer?: number | string | null;
             /** Correct */
             correct?: boolean | null;
+            /**
+             * Givens
+             * @description the student's own values the question needs
+             */
+            givens?: components["schemas"]["GivenView"][];
             /** Id */
             id: string;
             /** Issued At */
@@ -1220,6 +1349,11 @@ export interface components {
             knowledge_point_zh: string;
             /** Options */
             options: components["schemas"]["OptionView"][];
+            /**
+             * Parameters
+             * @description this attempt's drawn parameters
+             */
+            parameters?: components["schemas"]["ParameterView"][];
             /** Points */
             points?: number | null;
             /** Position */
@@ -1228,6 +1362,12 @@ export interface components {
             prompt_en: string;
             /** Prompt Zh */
             prompt_zh: string;
+            /**
+             * Ready
+             * @description false while the design is not valid (prompt with symbols)
+             * @default true
+             */
+            ready: boolean;
             /**
              * Reference
              * @description only after submission, once released
@@ -2024,6 +2164,67 @@ export interface operations {
             };
             /** @description Conflict */
             409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    attempt_outbox_api_attempts__attempt_id__ilab_get: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
+            };
+            path: {
+                attempt_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["IlabOutboxView"];
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Not Found */
+            404: {
                 headers: {
                     [name: string]: unknown;
                 };
@@ -3518,6 +3719,53 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["InvalidInput"];
+                };
+            };
+        };
+    };
+    ilab_login_ilab_get: {
+        parameters: {
+            query?: {
+                ticket?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description logged in; redirect to / */
+            303: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Bad Gateway */
+            502: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };

@@ -51,8 +51,8 @@ describe("experiment store", () => {
     expect(stepErrors("legs")).toEqual([]);
   });
 
-  it("saves only the keys a step owns", () => {
-    expect(Object.keys(stepInputs("gait")).sort()).toEqual(["dt_s", "gait", "s_ref", "swing_trajectory"]);
+  it("saves only the keys a step owns (never s_ref: the class's or SPEC's)", () => {
+    expect(Object.keys(stepInputs("gait")).sort()).toEqual(["dt_s", "gait", "swing_trajectory"]);
     expect(stepInputs("environment")).toEqual({ slope_deg: 10, gravity: { environment: "moon" } });
   });
 
@@ -168,7 +168,27 @@ describe("a finished attempt", () => {
     for (let i = 0; i < 11; i++) s = advance(s);
     state.steps = { ...s, runStatus: "completed" };
     await saveAndNext();
-    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual(["PUT /api/attempts/a1/steps/12", "POST /api/attempts/a1/finish"]);
+    // and lists the questions again: finishing may release their references and points
+    expect(calls.map((c) => `${c.method} ${c.url}`)).toEqual([
+      "PUT /api/attempts/a1/steps/12",
+      "POST /api/attempts/a1/finish",
+      "GET /api/attempts/a1/questions",
+    ]);
     expect(state.steps.current).toBe("report");
+  });
+});
+
+describe("the server's step record", () => {
+  it("takes the steps done from the save's answer (a changed design sends the student forward again)", async () => {
+    // the student is on step 3 having done 1–8; re-saving the frame with another design: next_step 4
+    const steps = Array.from({ length: 13 }, (_, i) => ({ number: i + 1, done: i + 1 < 4 }));
+    mockFetch(() => ({ status: 200, body: { steps, next_step: 4 } }));
+    state.attempt = { id: "a1", token: null };
+    state.steps = { current: "frame", done: ["intro", "environment", "frame", "instruments", "legs", "gait", "masses", "kinematics"], runStatus: null };
+    await saveAndNext();
+    expect(state.steps.current).toBe("instruments");
+    expect(state.steps.done).toEqual(["intro", "environment", "frame"]);
+    // an enrolled student's attempt sends no token (the session authorises it)
+    expect(calls[0].token).toBeNull();
   });
 });
