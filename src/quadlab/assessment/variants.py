@@ -62,9 +62,8 @@ def _decimals(step: float) -> int:
 
 def fmt(value: float, step: float, signed: bool = False) -> str:
     """``value`` printed with the decimals of ``step`` (a minus sign as in LaTeX, + when ``signed``)."""
-    d = _decimals(step)
-    text = f"{value:+.{d}f}" if signed else f"{value:.{d}f}"
-    return text
+    places = _decimals(step)
+    return f"{value:+.{places}f}" if signed else f"{value:.{places}f}"
 
 
 def on_grid(rng: random.Random, lo: float, hi: float, step: float,
@@ -79,8 +78,7 @@ def on_grid(rng: random.Random, lo: float, hi: float, step: float,
 
 
 def param(value: float, step: float, unit: str, symbol: str, signed: bool = False) -> Param:
-    d = _decimals(step)
-    value = round(float(value), d)
+    value = round(float(value), _decimals(step))
     return Param(value, fmt(value, step, signed), unit, symbol)
 
 
