@@ -24,6 +24,7 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("GET", "/{path:path}"): (PUBLIC, None),
     ("GET", "/api/health"): (PUBLIC, None),
     ("POST", "/api/simulations"): (PUBLIC, lambda w, a: {**example("example2_centre_column"), "timeseries_stride": 4000}),
+    ("POST", "/api/replays"): ((422,) * 7, {"input": {}, "options": {}}),  # an invalid input costs nothing
     ("POST", "/api/designs"): ((201,) * 7, lambda w, a: example("example2_centre_column")),
     ("GET", "/api/designs/{code}"): (PUBLIC, None),
     ("POST", "/api/session"): ((401,) * 7, {"username": "nobody", "password": "wrong-password"}),
@@ -62,6 +63,8 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", ATTEMPT + "/runs"): ((401, 403, 409, 403, 403, 403, 403), {}),  # allowed, but step 9 not reached
     ("POST", ATTEMPT + "/questions/{question_id}/answer"): ((401, 403, 409, 403, 403, 403, 403), {"answer": 1.0}),
     ("POST", ATTEMPT + "/finish"): ((401, 403, 409, 403, 403, 403, 403), None),
+    ("GET", "/ilab"): ((404,) * 7, None),  # the adapter is off in the tests (test_ilab.py turns it on)
+    ("GET", ATTEMPT + "/ilab"): ((401, 403, 403, 403, 200, 403, 200), None),  # the outbox: teacher, admin
 }
 
 

@@ -17,7 +17,7 @@ def _letter(q: dict, right: bool) -> str:
 
 
 def answer_step(s: Student, step: int, wrong: int = 0) -> None:
-    """Answer the step's questions: all right (computed by hand from what each question shows) but the last ``wrong``."""
+    """Answer the step's questions: all right (keys computed by hand from each view) but the last ``wrong``."""
     qs = [q for q in s.questions() if q["step_number"] == step and not q["submitted"]]
     for i, q in enumerate(qs):
         right = i < len(qs) - wrong

@@ -8,19 +8,25 @@ from fastapi import APIRouter, Query, Request, Response
 from fastapi.concurrency import run_in_threadpool
 
 import quadlab
-from quadlab.service import schemas, services
+from quadlab.service import columns, schemas, services, simulation
 from quadlab.service.deps import AttemptAccess, MaybeUser, OwnedAttempt, ReadAttempt, SessionDep, StudentUser
 from quadlab.service.errors import ApiError, not_found
+from quadlab.service.ratelimit import rate_limit
 
 router = APIRouter(prefix="/api")
 
 JSON = "application/json"
 ERRORS = {"model": schemas.ApiErrors}
-RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}}}}
+COMPACT = {columns.MEDIA_TYPE: {"schema": {"type": "string", "format": "binary", "description":
+                                           "the compact plot view (docs/api.md), sent for Accept: "
+                                           + columns.MEDIA_TYPE}}}
+RESULT_DOC = {"content": {JSON: {"schema": {"type": "object", "description": "SPEC §6 result document"}},
+                          **COMPACT}}
 
 
-def _json(document: Any, status: int = 200) -> Response:
-    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON)
+def _json(document: Any, status: int = 200, vary: bool = False) -> Response:
+    return Response(content=quadlab.dumps(document), status_code=status, media_type=JSON,
+                    headers={"Vary": "Accept"} if vary else None)
 
 
 def _parse_document(raw: bytes) -> Any:
@@ -39,26 +45,54 @@ def health() -> dict[str, str]:
     return {"status": "ok"}
 
 
-@router.post("/simulations", tags=["simulation"],
-             responses={200: RESULT_DOC, 422: {"model": schemas.InvalidInput}},
+@router.post("/simulations", tags=["simulation"], dependencies=[rate_limit("simulations")],
+             responses={200: RESULT_DOC, 422: {"model": schemas.InvalidInput}, 429: ERRORS, 503: ERRORS},
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def create_simulation(request: Request) -> Response:
-    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid)."""
+    """SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
+
+    ``Accept: application/vnd.quadlab.columns`` returns the compact plot view (docs/api.md) instead.
+    """
     raw = await request.body()
     try:
         doc = _parse_document(raw)
     except ApiError as exc:
         return _json({"schema_version": "1.1", "status": "invalid_input",
                       "errors": [{k: exc.error[k] for k in ("code", "field", "message", "message_en")}]}, 422)
-    result = await run_in_threadpool(quadlab.simulate, doc)
-    return _json(result, 422 if result.get("status") == "invalid_input" else 200)
+    compact = columns.accepts(request.headers.get("accept"))
+    out = await run_in_threadpool(simulation.simulate_light, doc, request.app.state.ops,
+                                  request.headers.get("x-queue-ticket"), compact)
+    invalid = out.get("status") == "invalid_input"
+    body, encoding = await run_in_threadpool(simulation.encode, out.body, request.headers.get("accept-encoding", ""))
+    return Response(body, status_code=422 if invalid else 200,
+                    media_type=columns.MEDIA_TYPE if compact and not invalid else JSON,
+                    headers={**simulation.headers(out), **encoding, "Vary": "Accept, Accept-Encoding"})
+
+
+@router.post("/replays", tags=["simulation"], dependencies=[rate_limit("simulations")],
+             responses={200: {"content": {JSON: {"schema": {"type": "object", "description":
+                 "{schema_version, status, replay}: the replay section of docs/result.schema.json"}}}},
+                 422: {"model": schemas.InvalidInput}})
+async def create_replay(request: Request, body: schemas.ReplayRequest) -> Response:
+    """The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+
+    Never part of the grade. It runs in the simulation pool (queue, time limit); its cost is bounded
+    by the replay's physics-step budget (E_BUDGET); an unreachable plan has ``replay = null``.
+    """
+    result = await run_in_threadpool(simulation.replay, body.input, body.options, request.app.state.ops,
+                                     request.headers.get("x-queue-ticket"))
+    if result.get("status") == "invalid_input":
+        return _json(result, 422)
+    return _json({"schema_version": result["schema_version"], "status": result["status"],
+                  "replay": result["replay"]})
 
 
 # --- attempts ------------------------------------------------------------------------------------
 
 @router.post("/attempts", status_code=201, response_model=schemas.AttemptCreated, tags=["attempts"],
-             responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS})
+             dependencies=[rate_limit("attempts")],
+             responses={401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS, 422: ERRORS, 429: ERRORS})
 def create_attempt(body: schemas.AttemptCreate, session: SessionDep, principal: MaybeUser) -> dict[str, Any]:
     """A student's attempt in their class (session + X-CSRF-Token), or a guest's (answer has its token)."""
     attempt, token = services.create_attempt(session, principal, body.class_code,
@@ -109,13 +143,26 @@ def save_step(number: int, body: schemas.StepSave, attempt: OwnedAttempt, sessio
 
 
 @router.post("/attempts/{attempt_id}/runs", tags=["attempts"],
-             responses={200: {"model": schemas.RunResponse}, 401: ERRORS, 403: ERRORS, 404: ERRORS, 409: ERRORS,
-                        422: ERRORS})
-def run_attempt(attempt: OwnedAttempt, session: SessionDep, body: schemas.RunRequest | None = None) -> Response:
-    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3."""
-    run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride)
-    head = orjson.dumps({"run": services.run_view(run), "return_to": attempt.return_to})
-    return Response(content=head[:-1] + b',"result":' + quadlab.dumps(result) + b"}", media_type=JSON)
+             responses={200: {"model": schemas.RunResponse, "content": COMPACT}, 401: ERRORS, 403: ERRORS,
+                        404: ERRORS, 409: ERRORS, 422: ERRORS, 503: ERRORS})
+def run_attempt(request: Request, attempt: OwnedAttempt, session: SessionDep,
+                body: schemas.RunRequest | None = None) -> Response:
+    """Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3.
+
+    ``Accept: application/vnd.quadlab.columns`` returns the same response as the compact plot view.
+    """
+    ops, ticket = request.app.state.ops, request.headers.get("x-queue-ticket")
+    compact = columns.accepts(request.headers.get("accept"))
+    run, result = services.run_attempt(session, attempt, (body or schemas.RunRequest()).timeseries_stride,
+                                       simulate=lambda doc: simulation.simulate_light(doc, ops, ticket, compact))
+    outer = {"run": services.run_view(run), "return_to": attempt.return_to}
+    if compact:
+        content = columns.wrap(result.body, orjson.loads(orjson.dumps(outer)), "result")
+    else:
+        content = orjson.dumps(outer)[:-1] + b',"result":' + result.body + b"}"
+    content, encoding = simulation.encode(content, request.headers.get("accept-encoding", ""))
+    return Response(content=content, media_type=columns.MEDIA_TYPE if compact else JSON,
+                    headers={**simulation.headers(result), **encoding, "Vary": "Accept, Accept-Encoding"})
 
 
 @router.get("/attempts/{attempt_id}/runs/{run_id}", tags=["attempts"],
@@ -154,7 +201,7 @@ def finish_attempt(attempt: OwnedAttempt, session: SessionDep) -> dict[str, Any]
 # --- designs -------------------------------------------------------------------------------------
 
 @router.post("/designs", status_code=201, response_model=schemas.DesignShared, tags=["designs"],
-             responses={422: {"model": schemas.InvalidInput}},
+             dependencies=[rate_limit("designs")], responses={422: {"model": schemas.InvalidInput}, 429: ERRORS},
              openapi_extra={"requestBody": {"required": True, "content": {JSON: {"schema": {
                  "type": "object", "description": "SPEC §2.1 input document"}}}}})
 async def share_design(request: Request, session: SessionDep) -> Any:

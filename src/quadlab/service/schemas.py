@@ -6,6 +6,8 @@ from typing import Any, Literal
 
 from pydantic import BaseModel, ConfigDict, Field
 
+from quadlab.service.budgets import BoundedJson
+
 
 class _Body(BaseModel):
     model_config = ConfigDict(extra="forbid")
@@ -110,6 +112,8 @@ class TeacherSettings(_Body):
     s_ref: float | None = None
     rel_tol: float | None = Field(default=None, gt=0, le=0.1, description="relative tolerance of numeric answers")
     graded_dt_s: float | None = Field(default=None, description="Δt of the runs that count (default 0.01 s)")
+    physics_check: bool | None = Field(default=None, description="show the physics-check (MuJoCo replay) panel "
+                                       "after the walk; null or true shows it, false hides it")
 
 
 ReleasePolicy = Literal["after_each_question", "after_finish", "after_release"]
@@ -324,9 +328,14 @@ class AttemptCreated(AttemptState):
 
 
 class StepSave(_Body):
-    inputs: dict[str, Any] = Field(default_factory=dict)
-    result: dict[str, Any] | None = Field(default=None, description="the client's result; kept as client_result")
+    inputs: BoundedJson = Field(default_factory=dict)
+    result: BoundedJson | None = Field(default=None, description="the client's result; kept as client_result")
     started_at: datetime | None = None
+
+
+class ReplayRequest(_Body):
+    input: dict[str, Any] = Field(description="SPEC §2.1 input document")
+    options: dict[str, Any] = Field(default_factory=dict, description="options of quadlab.replay (docs/model.md)")
 
 
 class RunRequest(_Body):

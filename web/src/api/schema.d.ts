@@ -126,6 +126,27 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/attempts/{attempt_id}/explorer": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Attempt Explorer
+         * @description Where the attempt's layout ranks among all layouts of its design; for its student 409 until it
+         *     is finished (the class's teacher and admins at any time).
+         */
+        get: operations["attempt_explorer_api_attempts__attempt_id__explorer_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/attempts/{attempt_id}/finish": {
         parameters: {
             query?: never;
@@ -216,6 +237,8 @@ export interface paths {
         /**
          * Run Attempt
          * @description Simulate the attempt's current design; a fall sends it back to step 4, unreachable to step 3.
+         *
+         *     ``Accept: application/vnd.quadlab.columns`` returns the same response as the compact plot view.
          */
         post: operations["run_attempt_api_attempts__attempt_id__runs_post"];
         delete?: never;
@@ -304,6 +327,26 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/bandwidth": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Bandwidth
+         * @description ``bytes`` of incompressible data, never cached: the client times the download.
+         */
+        get: operations["bandwidth_api_bandwidth_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/claims": {
         parameters: {
             query?: never;
@@ -364,6 +407,26 @@ export interface paths {
          * @description Change settings and policies (audited with the old and new values).
          */
         patch: operations["update_class_api_classes__code__patch"];
+        trace?: never;
+    };
+    "/api/classes/{code}/explorer": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Class Explorer
+         * @description The explorer for a design of the class (its teacher or an admin), at any time.
+         */
+        post: operations["class_explorer_api_classes__code__explorer_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
         trace?: never;
     };
     "/api/classes/{code}/gradebook": {
@@ -554,6 +617,50 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/api/queue": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        /**
+         * Queue Status
+         * @description The simulation queue of this instance; with ``ticket`` (the ``X-Queue-Ticket`` a waiting
+         *     simulation request sent) its place and expected wait.
+         */
+        get: operations["queue_status_api_queue_get"];
+        put?: never;
+        post?: never;
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/api/replays": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Create Replay
+         * @description The physics check: the planned gait of an input document replayed in MuJoCo (issue 11).
+         *
+         *     Never part of the grade. It runs in the simulation pool (queue, time limit); its cost is bounded
+         *     by the replay's physics-step budget (E_BUDGET); an unreachable plan has ``replay = null``.
+         */
+        post: operations["create_replay_api_replays_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
     "/api/session": {
         parameters: {
             query?: never;
@@ -591,6 +698,8 @@ export interface paths {
         /**
          * Create Simulation
          * @description SPEC §2 input document → SPEC §6 result document (422 with SPEC §2.12 errors if invalid).
+         *
+         *     ``Accept: application/vnd.quadlab.columns`` returns the compact plot view (docs/api.md) instead.
          */
         post: operations["create_simulation_api_simulations_post"];
         delete?: never;
@@ -1368,6 +1477,60 @@ export interface components {
             /** Unit */
             unit: string | null;
         };
+        /** QueueStatus */
+        QueueStatus: {
+            /**
+             * Capacity
+             * @description simulations that may wait before a new one is refused (503)
+             */
+            capacity: number;
+            /**
+             * Expected Wait S
+             * @description expected seconds before the ticket's (or a new) simulation starts
+             */
+            expected_wait_s: number;
+            /**
+             * Place
+             * @description 1 = next to run; 0 = running; null = unknown ticket or none given
+             */
+            place: number | null;
+            /** Running */
+            running: number;
+            /**
+             * Seconds Per Sample
+             * @description moving average of measured simulation time per sample [s]
+             */
+            seconds_per_sample: number;
+            /**
+             * Ticket State
+             * @description none | waiting | running: the request carrying this X-Queue-Ticket
+             */
+            ticket_state: string;
+            /** Waiting */
+            waiting: number;
+            /**
+             * Workers
+             * @description simulation processes of this instance
+             */
+            workers: number;
+        };
+        /** ReplayRequest */
+        ReplayRequest: {
+            /**
+             * Input
+             * @description SPEC §2.1 input document
+             */
+            input: {
+                [key: string]: unknown;
+            };
+            /**
+             * Options
+             * @description options of quadlab.replay (docs/model.md)
+             */
+            options?: {
+                [key: string]: unknown;
+            };
+        };
         /** RosterResult */
         RosterResult: {
             /** Students */
@@ -1582,6 +1745,11 @@ export interface components {
              * @description Δt of the runs that count (default 0.01 s)
              */
             graded_dt_s?: number | null;
+            /**
+             * Physics Check
+             * @description show the physics-check (MuJoCo replay) panel after the walk; null or true shows it, false hides it
+             */
+            physics_check?: boolean | null;
             /**
              * Rel Tol
              * @description relative tolerance of numeric answers
@@ -1968,6 +2136,15 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_attempt_api_attempts__attempt_id__get: {
@@ -2080,6 +2257,68 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    attempt_explorer_api_attempts__attempt_id__explorer_get: {
+        parameters: {
+            query?: never;
+            header?: {
+                /** @description a guest attempt's token (X-Attempt-Token) */
+                "x-attempt-token"?: string | null;
+            };
+            path: {
+                attempt_id: string;
+            };
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Conflict */
+            409: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
             /** @description Validation Error */
             422: {
@@ -2384,6 +2623,7 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["RunResponse"];
+                    "application/vnd.quadlab.columns": string;
                 };
             };
             /** @description Unauthorized */
@@ -2431,6 +2671,15 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_run_api_attempts__attempt_id__runs__run_id__get: {
@@ -2457,6 +2706,7 @@ export interface operations {
                 };
                 content: {
                     "application/json": Record<string, never>;
+                    "application/vnd.quadlab.columns": string;
                 };
             };
             /** @description Unauthorized */
@@ -2690,6 +2940,39 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    bandwidth_api_bandwidth_get: {
+        parameters: {
+            query?: {
+                /** @description payload size [B], at most 4 MiB */
+                bytes?: number;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": unknown;
+                    "application/octet-stream": unknown;
                 };
             };
             /** @description Validation Error */
@@ -2969,6 +3252,60 @@ export interface operations {
                 content: {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
+            };
+        };
+    };
+    class_explorer_api_classes__code__explorer_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path: {
+                code: string;
+            };
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": Record<string, never>;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unauthorized */
+            401: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Forbidden */
+            403: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Not Found */
+            404: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content?: never;
             };
         };
     };
@@ -3372,6 +3709,15 @@ export interface operations {
                     "application/json": components["schemas"]["InvalidInput"];
                 };
             };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
         };
     };
     get_design_api_designs__code__get: {
@@ -3490,6 +3836,70 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["Health"];
+                };
+            };
+        };
+    };
+    queue_status_api_queue_get: {
+        parameters: {
+            query?: {
+                ticket?: string | null;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["QueueStatus"];
+                };
+            };
+            /** @description Validation Error */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["HTTPValidationError"];
+                };
+            };
+        };
+    };
+    create_replay_api_replays_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                "application/json": components["schemas"]["ReplayRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": Record<string, never>;
+                };
+            };
+            /** @description Unprocessable Entity */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["InvalidInput"];
                 };
             };
         };
@@ -3630,6 +4040,7 @@ export interface operations {
                 };
                 content: {
                     "application/json": Record<string, never>;
+                    "application/vnd.quadlab.columns": string;
                 };
             };
             /** @description Unprocessable Entity */
@@ -3639,6 +4050,24 @@ export interface operations {
                 };
                 content: {
                     "application/json": components["schemas"]["InvalidInput"];
+                };
+            };
+            /** @description Too Many Requests */
+            429: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };

@@ -18,6 +18,7 @@ import { CSS2DRenderer } from 'three/examples/jsm/renderers/CSS2DRenderer.js'
 
 import { declutterOffsets, type ScreenBox } from './declutter'
 import { dirToView } from './frame'
+import { GhostRobot, type GhostSeries } from './ghost'
 import { type Annotations, domLabel, RobotRig, type RigOptions } from './rig'
 import type { DesignInput, ResultDocument } from './types'
 
@@ -194,8 +195,24 @@ export class RobotScene {
     if (this.disposed) return
     this.controls.update()
     this.renderer.render(this.scene, this.camera)
+    // triangles of the last frame, read by benchmarks/web_fps.mjs for the quality sheet (docs/quality.md)
+    const triangles = String(this.renderer.info.render.triangles)
+    const canvas = this.renderer.domElement
+    if (canvas.dataset.triangles !== triangles) canvas.dataset.triangles = triangles
     this.labelRenderer.render(this.scene, this.camera)
     this.declutterLabels()
+  }
+
+  /** The replayed robot of the physics check drawn over the plan (null removes it). */
+  ghost: GhostRobot | null = null
+
+  setGhost(series: GhostSeries | null, t = 0): void {
+    this.ghost?.dispose()
+    this.ghost = null
+    if (!series || this.disposed) return
+    this.ghost = new GhostRobot(series)
+    this.ghost.setTime(t)
+    this.scene.add(this.ghost.object)
   }
 
   /** Rename the instrument labels (language switch); their sizes are measured again. */
@@ -237,6 +254,7 @@ export class RobotScene {
   dispose(): void {
     if (this.disposed) return
     this.disposed = true
+    this.ghost?.dispose()
     this.controls.dispose()
     this.rig.dispose()
     this.scene.traverse((obj) => {

@@ -5,6 +5,7 @@
 import { computed, onBeforeUnmount, onMounted, reactive, ref, watch } from "vue";
 import { useI18n } from "vue-i18n";
 import * as Acc from "../api/accounts";
+import TeacherExplorer from "../components/explorer/TeacherExplorer.vue";
 import { rangeText } from "../model/validate";
 import { useFormErrors } from "../pages/form";
 import { navigate, route } from "../router";
@@ -25,7 +26,7 @@ import {
 const { t, locale } = useI18n();
 const code = computed(() => (route.value.name === "teacherClass" ? route.value.code : ""));
 const cls = ref<Acc.ClassView | null>(null);
-const tab = ref<"gradebook" | "settings" | "students" | "audit">("gradebook");
+const tab = ref<"gradebook" | "settings" | "students" | "audit" | "explorer">("gradebook");
 const top = useFormErrors([]);
 const bi = (m: { message: string; message_en: string }) => (locale.value === "en" ? m.message_en : m.message);
 const when = (iso: string | null) => (iso ? new Date(iso).toLocaleString(locale.value) : "–");
@@ -36,6 +37,7 @@ async function loadClass() {
     cls.value = await Acc.getClass(code.value);
     form.settings = settingsForm(cls.value.settings);
     Object.assign(policy, policyOf(cls.value));
+    physicsCheck.value = (cls.value.settings as Record<string, unknown> | null)?.physics_check !== false;
   } catch (e) {
     top.set(e);
   }
@@ -135,6 +137,8 @@ const form = reactive({ settings: settingsForm(null) });
 const policy = reactive({ release_policy: "after_release" as Acc.ReleasePolicy, counting: "best" as Acc.Counting, max_attempts: "", opens_at: "", closes_at: "" });
 const settingErrs = useFormErrors([...SETTING_FIELDS.map((f) => f.field), "release_policy", "counting", "max_attempts", "opens_at", "closes_at"]);
 const liveErrors = computed(() => validateSettings(form.settings));
+// the physics-check panel (MuJoCo replay, never graded) is shown unless the class hides it
+const physicsCheck = ref(true);
 const saved = ref(false);
 const localInput = (iso: string | null) => {
   if (!iso) return "";
@@ -166,7 +170,7 @@ async function saveSettings() {
   const toIso = (v: string) => (v ? new Date(v).toISOString() : null);
   try {
     cls.value = await Acc.updateClass(code.value, {
-      settings: settingsBody(form.settings),
+      settings: { ...settingsBody(form.settings), ...(physicsCheck.value ? {} : { physics_check: false }) },
       release_policy: policy.release_policy,
       counting: policy.counting,
       max_attempts: policy.max_attempts.trim() === "" ? null : Number(policy.max_attempts),
@@ -271,7 +275,7 @@ onBeforeUnmount(() => {
       </div>
       <nav class="tabs" role="tablist">
         <button
-          v-for="k in ['gradebook', 'settings', 'students', 'audit'] as const"
+          v-for="k in ['gradebook', 'settings', 'students', 'audit', 'explorer'] as const"
           :key="k"
           type="button"
           role="tab"
@@ -398,6 +402,14 @@ onBeforeUnmount(() => {
                 <td>–</td>
                 <td>{{ $t("teacher.policy.noLimit") }}</td>
               </tr>
+              <tr>
+                <th>{{ $t("teacher.physicsCheck") }} <small class="muted">physics_check</small></th>
+                <td>
+                  <label><input v-model="physicsCheck" type="checkbox" data-testid="setting-physics_check" /> {{ $t("teacher.physicsCheckShown") }}</label>
+                </td>
+                <td>–</td>
+                <td>{{ $t("teacher.physicsCheckShown") }}</td>
+              </tr>
               <tr v-for="f in SETTING_FIELDS" :key="f.field">
                 <th>{{ $t(`teacher.fields.${tid(f.field)}`) }} <small class="muted">{{ f.field }}</small></th>
                 <td>
@@ -484,6 +496,9 @@ onBeforeUnmount(() => {
           </tbody>
         </table>
       </section>
+
+      <!-- the design explorer for a design of the class, at any time -->
+      <TeacherExplorer v-if="tab === 'explorer'" :code="cls.code" />
     </template>
   </main>
 </template>

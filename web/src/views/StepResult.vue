@@ -6,6 +6,7 @@ import RichText from "../components/common/RichText.vue";
 import WalkSlot from "../components/common/WalkSlot.vue";
 import CompareGravity from "../components/steps/CompareGravity.vue";
 import SharePanel from "../components/steps/SharePanel.vue";
+import ExplorerLink from "../components/explorer/ExplorerLink.vue";
 import { statusKey } from "../model/result";
 import { useI18n } from "vue-i18n";
 import { finish, quizPoints, state } from "../stores/experiment";
@@ -17,6 +18,8 @@ const stab = computed(() => (r.value?.status === "completed" ? r.value.summary.s
 const total = computed(() => state.finished?.grade ?? null);
 // before release (the class's policy) the points of the answers are not shown: only "recorded"
 const released = computed(() => !state.questions.some((q) => q.submitted && (q.points === null || q.points === undefined)));
+// the class setting `physics_check: false` hides the physics-check panel (issue 11)
+const physicsCheck = computed(() => (state.attemptState?.teacher_settings as Record<string, unknown> | undefined)?.physics_check !== false);
 </script>
 
 <template>
@@ -29,7 +32,7 @@ const released = computed(() => !state.questions.some((q) => q.submitted && (q.p
     <template v-if="r.status !== 'completed'">
       <RunOutcome :result="r" />
       <h3 data-testid="instant-heading">{{ r.status === "unreachable" ? $t("result.atUnreachable") : $t("result.atInstant") }}</h3>
-      <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" />
+      <WalkSlot :result="r" :design="state.doc" mode="walk" :highlight-time="fallTime" :physics-check="physicsCheck" />
     </template>
     <template v-else>
       <table class="grade" data-testid="grade-table">
@@ -42,6 +45,7 @@ const released = computed(() => !state.questions.some((q) => q.submitted && (q.p
       </table>
       <button v-if="state.attempt && !state.finished" type="button" class="primary" data-testid="btn-finish" @click="finish">{{ $t("result.finish") }}</button>
       <p v-if="state.finished" data-testid="finished">{{ $t("result.finished") }}</p>
+      <ExplorerLink v-if="state.finished && state.attempt" :attempt="state.attempt" />
     </template>
     <h3>{{ $t("report.answers") }}</h3>
     <table class="answers" data-testid="answers-table">
