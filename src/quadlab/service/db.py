@@ -23,14 +23,20 @@ def _make_sqlite_dir(database_url: str) -> None:
 POOL_SIZE, POOL_OVERFLOW = 20, 20
 
 
+def _is_file(database_url: str) -> bool:
+    """A SQLite file database (a queue pool of connections), not ``sqlite://`` in memory (one connection)."""
+    path = make_url(database_url).database
+    return bool(path) and path != ":memory:" and "mode=memory" not in database_url
+
+
 def make_engine(database_url: str) -> Engine:
     """An engine for ``database_url``; SQLite gets foreign keys, a busy timeout, write-ahead logging
     and full fsync (one fsync of the log per commit: durable, and readers never wait for a writer)."""
     if database_url.startswith("sqlite"):
         _make_sqlite_dir(database_url)
         engine = create_engine(database_url, connect_args={"check_same_thread": False, "timeout": 30},
-                               **({} if ":memory:" in database_url else
-                                  {"pool_size": POOL_SIZE, "max_overflow": POOL_OVERFLOW, "pool_timeout": 60}))
+                               **({"pool_size": POOL_SIZE, "max_overflow": POOL_OVERFLOW, "pool_timeout": 60}
+                                  if _is_file(database_url) else {}))
 
         @event.listens_for(engine, "connect")
         def _sqlite_pragmas(dbapi_connection, _record):  # pragma: no cover - trivial
