@@ -87,7 +87,9 @@ def main(argv: list[str] | None = None) -> int:
         "",
         "| item (指标) | measured | how |",
         "|---|---|---|",
-        f"| triangles per scene (场景三角面数) | {f.get('triangles_per_frame', 'n/a'):,} per frame (walk scene) | "
+        f"| triangles per scene (场景三角面数) | "
+        + (f"{f['triangles_per_frame']:,} per frame (walk scene)" if f.get("triangles_per_frame")
+           else "not measured: the harness reported no count (see docs/quality.md's note)") + " | "
         "three.js `renderer.info.render.triangles`, `web_fps.mjs` |",
         f"| frame rate at 1366×768 (帧率) | median {f.get('median_fps', 'n/a')} fps (windows {f.get('windows_fps')}) | "
         "headless Chromium, software WebGL (`--disable-gpu`), robot walking; a GPU does better |",
