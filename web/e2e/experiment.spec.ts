@@ -303,7 +303,10 @@ function checkNoKeyBeforeSubmission(log: Seen[], pageTexts: PageText[]): void {
       const mine = view.find((v) => v.id === q.id);
       if (!mine) continue; // not issued yet (its step not reached): nothing of it was sent
       for (const f of ["reference", "points", "correct", "answer"]) expect(mine![f] ?? null, `${q.id}.${f} before submission`).toBeNull();
-      expect(JSON.stringify(mine)).not.toMatch(/toleran|"key"|"value"/);
+      // the drawn parameters and the givens carry "value"s the question shows (the literal check below
+      // still finds a key among them); nothing else of the view may look like a key
+      const { parameters: _shown, givens: _given, ...rest } = mine;
+      expect(JSON.stringify(rest)).not.toMatch(/toleran|"key"|"value"/);
     }
     const ref = q.reference!;
     const literalRe = (v: number) => new RegExp(`(^|[^0-9.])${JSON.stringify(v).replace(/[.+-]/g, "\\$&")}([^0-9]|$)`);
