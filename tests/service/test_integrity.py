@@ -112,6 +112,15 @@ def _stored_keys(app, attempt_id: str) -> dict[str, dict]:
         return {q.question_id: q.key for q in db.get(Attempt, attempt_id).questions}
 
 
+def _issue(app, attempt_id: str) -> tuple[int, dict[str, dict | None]]:
+    """The attempt's secret seed and the design each question was issued on."""
+    from quadlab.service.models import Attempt
+
+    with app.state.sessionmaker() as db:
+        a = db.get(Attempt, attempt_id)
+        return a.seed, {q.question_id: q.issued_design for q in a.questions}
+
+
 def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     """Regression: slope 0 in step 2 just before answering made a foot-height key exactly 0."""
     import quadlab
@@ -126,9 +135,12 @@ def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     issued = [q for q in s.questions() if q["step_number"] == 7]
     numeric = [q for q in issued if q["kind"] == "numeric"]
     keys = _stored_keys(app, s.id)
-    result_a = quadlab.simulate(doc)
+    seed, designs = _issue(app, s.id)
     for q in numeric:  # the key is the design's at issue, stored hidden
-        assert keys[q["id"]]["value"] == pytest.approx(reference_value(BY_ID[q["id"]], result_a), rel=1e-12)
+        design = designs[q["id"]]
+        assert design["slope_deg"] == doc["slope_deg"]
+        ref = reference_value(BY_ID[q["id"]], seed, design, quadlab.simulate(design))
+        assert keys[q["id"]]["value"] == pytest.approx(ref, rel=1e-12)
     # the student changes the design: back through the following steps, no answer in between
     level = {**doc, "slope_deg": 0}
     st = s.ok(2, {"slope_deg": 0, "gravity": doc["gravity"]})
@@ -139,9 +151,12 @@ def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     s.design_steps(level, steps=(3, 4, 5, 6))
     s.questions()
     keys_b = _stored_keys(app, s.id)
-    result_b = quadlab.simulate(level)
+    seed, designs = _issue(app, s.id)
     for q in numeric:
-        assert keys_b[q["id"]]["value"] == pytest.approx(reference_value(BY_ID[q["id"]], result_b), rel=1e-12)
+        design = designs[q["id"]]
+        assert design["slope_deg"] == 0 and level["slope_deg"] == 0
+        ref = reference_value(BY_ID[q["id"]], seed, design, quadlab.simulate(design))
+        assert keys_b[q["id"]]["value"] == pytest.approx(ref, rel=1e-12)
 
 
 def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
@@ -155,8 +170,10 @@ def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
     result_a, result_b = quadlab.simulate(doc), quadlab.simulate(moved)
 
     def moving(seed):  # numeric questions of steps 7–8 whose key H = 300 mm moves by more than 5 %
+        def key(q, d, r):
+            return reference_value(q, seed, d, r)
         return [q.id for q in select_questions(seed) if q.kind == "numeric" and q.step in ("masses", "kinematics")
-                and abs(reference_value(q, result_b) - reference_value(q, result_a)) > 0.05 * abs(reference_value(q, result_a)) + 0.1]
+                and abs(key(q, moved, result_b) - key(q, doc, result_a)) > 0.05 * abs(key(q, doc, result_a)) + 0.1]
 
     seed = next(x for x in range(200) if moving(x))
     monkeypatch.setattr(services, "new_seed", lambda: seed)
@@ -173,7 +190,8 @@ def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
     assert qid in {q["id"] for q in s.questions()}  # issued on the design of now
     t.patch(f"/api/classes/{cls['code']}", json={"settings": {"gait": {"H_mm": 300}}})
     assert s.state()["design"]["gait"]["H_mm"] == 300
-    key_a = reference_value(BY_ID[qid], result_a)
+    design = _issue(app, s.id)[1][qid]
+    key_a = reference_value(BY_ID[qid], seed, design, quadlab.simulate(design))
     out = s.answer(qid, key_a).json()
     assert out["points"] == 5 and out["reference"]["value"] == pytest.approx(key_a, rel=1e-12)
 
