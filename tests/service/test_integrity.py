@@ -6,6 +6,7 @@ import pytest
 
 import people
 from conftest import example
+from quiz_reference import answer
 from student import Student
 
 EX2 = "example2_centre_column"
@@ -114,9 +115,6 @@ def _stored_keys(app, attempt_id: str) -> dict[str, dict]:
 
 def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     """Regression: slope 0 in step 2 just before answering made a foot-height key exactly 0."""
-    import quadlab
-    from quadlab.assessment import BY_ID, reference_value
-
     t = people.teacher(app)
     cls = people.new_class(t, release_policy="after_each_question")
     s = Student(people.enrolled(app, cls), class_code=cls["code"])
@@ -126,9 +124,8 @@ def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     issued = [q for q in s.questions() if q["step_number"] == 7]
     numeric = [q for q in issued if q["kind"] == "numeric"]
     keys = _stored_keys(app, s.id)
-    result_a = quadlab.simulate(doc)
     for q in numeric:  # the key is the design's at issue, stored hidden
-        assert keys[q["id"]]["value"] == pytest.approx(reference_value(BY_ID[q["id"]], result_a), rel=1e-12)
+        assert keys[q["id"]]["value"] == pytest.approx(answer(q), rel=1e-9)  # the hand answer of its view
     # the student changes the design: back through the following steps, no answer in between
     level = {**doc, "slope_deg": 0}
     st = s.ok(2, {"slope_deg": 0, "gravity": doc["gravity"]})
@@ -137,11 +134,10 @@ def test_a_design_change_between_issue_and_submission_does_not_move_a_key(app):
     assert r.status_code == 409 and r.json()["errors"][0]["code"] == "E_STEP_ORDER"
     # through steps 3–6 again: the unanswered questions are issued anew, on the level design
     s.design_steps(level, steps=(3, 4, 5, 6))
-    s.questions()
+    again = {q["id"]: q for q in s.questions()}
     keys_b = _stored_keys(app, s.id)
-    result_b = quadlab.simulate(level)
     for q in numeric:
-        assert keys_b[q["id"]]["value"] == pytest.approx(reference_value(BY_ID[q["id"]], result_b), rel=1e-12)
+        assert keys_b[q["id"]]["value"] == pytest.approx(answer(again[q["id"]]), rel=1e-9)
 
 
 def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
@@ -156,7 +152,8 @@ def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
 
     def moving(seed):  # numeric questions of steps 7–8 whose key H = 300 mm moves by more than 5 %
         return [q.id for q in select_questions(seed) if q.kind == "numeric" and q.step in ("masses", "kinematics")
-                and abs(reference_value(q, result_b) - reference_value(q, result_a)) > 0.05 * abs(reference_value(q, result_a)) + 0.1]
+                and abs(reference_value(q, seed, moved, result_b) - reference_value(q, seed, doc, result_a))
+                > 0.05 * abs(reference_value(q, seed, doc, result_a)) + 0.1]
 
     seed = next(x for x in range(200) if moving(x))
     monkeypatch.setattr(services, "new_seed", lambda: seed)
@@ -173,7 +170,7 @@ def test_a_settings_change_after_issue_does_not_move_a_key(app, monkeypatch):
     assert qid in {q["id"] for q in s.questions()}  # issued on the design of now
     t.patch(f"/api/classes/{cls['code']}", json={"settings": {"gait": {"H_mm": 300}}})
     assert s.state()["design"]["gait"]["H_mm"] == 300
-    key_a = reference_value(BY_ID[qid], result_a)
+    key_a = reference_value(BY_ID[qid], seed, doc, result_a)
     out = s.answer(qid, key_a).json()
     assert out["points"] == 5 and out["reference"]["value"] == pytest.approx(key_a, rel=1e-12)
 
