@@ -19,10 +19,10 @@ ATTEMPT = "/api/attempts/{attempt_id}"
 # (method, path) -> (expected statuses, body or None); bodies may use the world's values by name
 MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("GET", "/api/openapi.json"): (PUBLIC, None),
-    ("GET", "/api/docs"): (PUBLIC, None),
-    ("GET", "/docs/oauth2-redirect"): (PUBLIC, None),
     ("GET", "/{path:path}"): (PUBLIC, None),
     ("GET", "/api/health"): (PUBLIC, None),
+    ("GET", "/api/queue"): (PUBLIC, None),
+    ("GET", "/api/bandwidth"): (PUBLIC, None),
     ("POST", "/api/simulations"): (PUBLIC, lambda w, a: {**example("example2_centre_column"), "timeseries_stride": 4000}),
     ("POST", "/api/replays"): ((422,) * 7, {"input": {}, "options": {}}),  # an invalid input costs nothing
     ("POST", "/api/designs"): ((201,) * 7, lambda w, a: example("example2_centre_column")),
@@ -64,6 +64,9 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", ATTEMPT + "/runs"): ((401, 403, 409, 403, 403, 403, 403), {}),  # allowed, but step 9 not reached
     ("POST", ATTEMPT + "/questions/{question_id}/answer"): ((401, 403, 409, 403, 403, 403, 403), {"answer": 1.0}),
     ("POST", ATTEMPT + "/finish"): ((401, 403, 409, 403, 403, 403, 403), None),
+    # the explorer: the attempt's student once it is finished (409 before), its teacher and admins any time
+    ("GET", ATTEMPT + "/explorer"): ((401, 403, 409, 403, 200, 403, 200), None),
+    ("POST", "/api/classes/{code}/explorer"): (READ_CLASS, lambda w, a: example("example2_centre_column")),
     ("GET", "/ilab"): ((404,) * 7, None),  # the adapter is off in the tests (test_ilab.py turns it on)
     ("GET", ATTEMPT + "/ilab"): ((401, 403, 403, 403, 200, 403, 200), None),  # the outbox: teacher, admin
 }
