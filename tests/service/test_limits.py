@@ -358,3 +358,15 @@ def test_bandwidth_endpoint_is_bounded(make_client):
     assert r.status_code == 200 and len(r.content) == 100_000 and r.headers["cache-control"] == "no-store"
     assert len(gzip.compress(r.content)) > 99_000  # incompressible
     assert c.get("/api/bandwidth", params={"bytes": 5 * 1024 * 1024}).status_code == 422
+
+
+def test_logins_are_rate_limited_per_address(make_client):
+    from people import PASSWORD, add_account
+
+    c = make_client(rate_logins="2/minute")
+    add_account(c.app, "wang", "teacher")
+    body = {"username": "wang", "password": PASSWORD}
+    assert [c.post("/api/session", json=body).status_code for _ in range(2)] == [200, 200]
+    r = c.post("/api/session", json=body)
+    assert r.status_code == 429 and r.json()["errors"][0]["code"] == "E_RATE_LIMIT"
+    assert int(r.headers["retry-after"]) >= 1

@@ -166,13 +166,18 @@ def run_attempt(request: Request, attempt: OwnedAttempt, session: SessionDep,
 
 
 @router.get("/attempts/{attempt_id}/runs/{run_id}", tags=["attempts"],
-            responses={200: RESULT_DOC, 401: ERRORS, 403: ERRORS, 404: ERRORS})
-async def get_run(run_id: int, access: ReadAttempt, timeseries_stride: int = Query(1, ge=1, le=100_000)) -> Response:
-    """The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay)."""
+            responses={200: RESULT_DOC, 401: ERRORS, 403: ERRORS, 404: ERRORS, 422: ERRORS, 503: ERRORS})
+async def get_run(request: Request, run_id: int, access: ReadAttempt,
+                  timeseries_stride: int = Query(1, ge=1, le=100_000)) -> Response:
+    """The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay),
+    in the simulation pool, within the sample budget and the response size (stride raised)."""
     run = next((r for r in access.attempt.runs if r.id == run_id), None)
     if run is None:
         raise not_found("本次实验的运行", "run of this attempt", str(run_id), field="run_id")
-    return _json(await run_in_threadpool(services.run_result, run, timeseries_stride))
+    out = await run_in_threadpool(simulation.simulate_light, {**run.design, "timeseries_stride": timeseries_stride},
+                                  request.app.state.ops, request.headers.get("x-queue-ticket"))
+    body, encoding = await run_in_threadpool(simulation.encode, out.body, request.headers.get("accept-encoding", ""))
+    return Response(body, media_type=JSON, headers={**simulation.headers(out), **encoding})
 
 
 @router.get("/attempts/{attempt_id}/questions", response_model=list[schemas.QuestionView], tags=["questions"],

@@ -11,6 +11,7 @@ from quadlab.service.deps import (AdminUser, AuthConfigDep, CurrentUser, OwnClas
                                   class_by_code, role_forbidden)
 from quadlab.service.errors import ApiError, not_found
 from quadlab.service.models import AuditEvent, SchoolClass, User
+from quadlab.service.ratelimit import rate_limit
 
 router = APIRouter(prefix="/api")
 ERRORS = {"model": schemas.ApiErrors}
@@ -25,7 +26,7 @@ def _logged_in(db, user: User, request: Request, response: Response, config: acc
     return accounts.session_view(accounts.resolve_session(db, session_id, config))
 
 
-@router.post("/session", response_model=schemas.SessionView, tags=["accounts"],
+@router.post("/session", response_model=schemas.SessionView, tags=["accounts"], dependencies=[rate_limit("logins")],
              responses={401: E401, 422: E422, 429: E429})
 def login(body: schemas.LoginBody, request: Request, response: Response, session: SessionDep,
           config: AuthConfigDep) -> dict[str, Any]:

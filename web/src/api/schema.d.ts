@@ -256,7 +256,8 @@ export interface paths {
         };
         /**
          * Get Run
-         * @description The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay).
+         * @description The SPEC §6 document of a recorded run, re-simulated from its stored design (the 3D replay),
+         *     in the simulation pool, within the sample budget and the response size (stride raised).
          */
         get: operations["get_run_api_attempts__attempt_id__runs__run_id__get"];
         put?: never;
@@ -2756,13 +2757,22 @@ export interface operations {
                     "application/json": components["schemas"]["ApiErrors"];
                 };
             };
-            /** @description Validation Error */
+            /** @description Unprocessable Entity */
             422: {
                 headers: {
                     [name: string]: unknown;
                 };
                 content: {
-                    "application/json": components["schemas"]["HTTPValidationError"];
+                    "application/json": components["schemas"]["ApiErrors"];
+                };
+            };
+            /** @description Service Unavailable */
+            503: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/json": components["schemas"]["ApiErrors"];
                 };
             };
         };
