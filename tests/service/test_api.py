@@ -123,12 +123,15 @@ def test_replay_endpoint_slides_then_walks_with_mu(client):
     assert r.status_code == 422 and r.json()["errors"][0]["field"] == "slope_deg"
 
 
-def test_class_setting_physics_check_is_a_boolean_echoed_to_attempts(client):
+def test_class_setting_physics_check_is_a_boolean_echoed_to_attempts(app):
     """The teacher hides the physics-check panel with settings.physics_check = false (issue 11)."""
-    cls = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"physics_check": False}})
-    assert cls.status_code == 201
-    a = client.post("/api/attempts", json={"student_name": "s", "student_number": "1",
-                                           "class_code": cls.json()["code"]}).json()
-    assert a["teacher_settings"]["physics_check"] is False
-    bad = client.post("/api/classes", json={"name": "c", "teacher_name": "t", "settings": {"physics_check": "x"}})
+    import people
+
+    t = people.teacher(app)
+    cls = people.new_class(t, settings={"physics_check": False})
+    student = people.enrolled(app, cls)
+    r = student.post("/api/attempts", json={"class_code": cls["code"]})
+    assert r.status_code == 201, r.text
+    assert r.json()["teacher_settings"]["physics_check"] is False
+    bad = t.post("/api/classes", json={"name": "c", "settings": {"physics_check": "x"}})
     assert bad.status_code == 422
