@@ -111,6 +111,7 @@ export default {
     noQuestions: "No questions in this step",
     unit: "Unit",
     needNumber: "Enter a number",
+    givens: "Values this question uses (from your design and run)",
     choose: "Choose an option",
   },
   kin: {

@@ -111,6 +111,7 @@ export default {
     noQuestions: "本步没有问题",
     unit: "单位",
     needNumber: "请输入数字",
+    givens: "本题用到的数值（来自你的设计与运行）",
     choose: "请选择一个选项",
   },
   kin: {

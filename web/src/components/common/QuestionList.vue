@@ -42,6 +42,13 @@ function submit(qid: string, kind: string) {
     <p v-if="!questions.length" class="muted">{{ $t("quiz.noQuestions") }}</p>
     <article v-for="(q, i) in questions" :key="q.id" class="question" :data-testid="`question-${q.id}`">
       <p class="prompt"><b>{{ i + 1 }}.</b> <RichText :text="locale === 'en' ? q.prompt_en : q.prompt_zh" /></p>
+      <div v-if="q.givens && q.givens.length" class="givens" :data-testid="`givens-${q.id}`">
+        <span class="muted">{{ $t("quiz.givens") }}:</span>
+        <span v-for="g in q.givens" :key="g.symbol" class="given" :data-testid="`given-${q.id}`">
+          {{ locale === "en" ? g.label_en : g.label_zh }} <KatexFormula :tex="g.symbol" :display="false" /> =
+          <b>{{ formatAny(g.value, { sig: 6 }) }}</b> {{ stripSpecRefs(g.unit ?? "") }}
+        </span>
+      </div>
       <template v-if="!q.submitted">
         <div v-if="q.options && q.options.length" class="options" role="radiogroup">
           <label v-for="opt in q.options" :key="opt.id" class="option">
@@ -77,3 +84,8 @@ function submit(qid: string, kind: string) {
     </article>
   </section>
 </template>
+
+<style scoped>
+.givens { display: flex; flex-wrap: wrap; gap: 0.25rem 1rem; margin: 0.25rem 0 0.5rem; }
+.given { white-space: nowrap; }
+</style>
