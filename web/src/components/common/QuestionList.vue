@@ -87,5 +87,6 @@ function submit(qid: string, kind: string) {
 
 <style scoped>
 .givens { display: flex; flex-wrap: wrap; gap: 0.25rem 1rem; margin: 0.25rem 0 0.5rem; }
-.given { white-space: nowrap; }
+.given { display: inline-flex; align-items: baseline; gap: 0.3em; white-space: nowrap; }
+.given :deep(.formula) { display: inline; margin: 0; }
 </style>
