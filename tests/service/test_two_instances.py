@@ -1,5 +1,6 @@
 """Issue 7: the service keeps no state that matters in a process. Two ``quadlab serve`` instances on
-one PostgreSQL serve the same student: every request of one attempt alternates between them.
+one PostgreSQL serve the same users: every request of a guest's attempt, and of a teacher's and an
+enrolled student's sessions, alternates between them.
 
 Runs when QUADLAB_TEST_POSTGRES_URL is set (CI starts PostgreSQL, `.ci/run`), skipped otherwise.
 """
@@ -7,19 +8,17 @@ from __future__ import annotations
 
 import copy
 import itertools
+import os
+import subprocess
+import sys
 
 import httpx
 import pytest
 from conftest import POSTGRES_URL, _reset_postgres, example
-from servers import start_server, stop
+from servers import ROOT, start_server, stop
 from student import DESIGN_PARTS
 
 pytestmark = pytest.mark.skipif(not POSTGRES_URL, reason="QUADLAB_TEST_POSTGRES_URL is not set")
-
-
-def sign_in(client: httpx.Client) -> None:
-    """Sign the student in on one instance. A guest needs nothing; with accounts this is the one
-    step that logs in (the session cookie then travels with ``client.cookies`` to the other instance)."""
 
 
 @pytest.fixture
@@ -35,8 +34,6 @@ def two_instances(tmp_path):
 
 def test_one_attempt_moves_between_two_instances(two_instances):
     a, b = (httpx.Client(base_url=u, timeout=120) for u in two_instances)
-    sign_in(a)
-    b.cookies = a.cookies  # the browser's cookies go wherever the load balancer sends it
     turn = itertools.cycle((a, b))
     created = next(turn).post("/api/attempts", json={"student_name": "张三", "student_number": "2024001"})
     assert created.status_code == 201, created.text
@@ -68,3 +65,59 @@ def test_one_attempt_moves_between_two_instances(two_instances):
         assert [e["number"] for e in events] == [1, 2, 3, 4, 5, 6, 7, 8]
     shared = a.post("/api/designs", json=doc).json()["code"]
     assert b.get(f"/api/designs/{shared}").json()["document"]["frame"] == a.get(f"/api/designs/{shared}").json()["document"]["frame"]
+
+
+def _add_teacher(username: str, password: str) -> None:
+    """``quadlab user add --role teacher`` on the shared PostgreSQL, as an administrator would."""
+    env = {**os.environ, "PYTHONPATH": str(ROOT / "src"), "QUADLAB_PASSWORD": password}
+    subprocess.run([sys.executable, "-m", "quadlab.cli", "user", "add", "--role", "teacher", username,
+                    "--database", POSTGRES_URL], env=env, check=True, capture_output=True)
+
+
+def test_sessions_move_between_two_instances(two_instances):
+    """A teacher logs in on one instance and works on the other; a student enrols on one and does
+    the design steps alternating; the teacher's gradebook on either instance lists the student."""
+    password = "correct horse 42"
+    _add_teacher("wang", password)
+    a, b = (httpx.Client(base_url=u, timeout=120) for u in two_instances)
+    login = a.post("/api/session", json={"username": "wang", "password": password})
+    assert login.status_code == 200, login.text
+    b.cookies = a.cookies
+    teacher_csrf = {"X-CSRF-Token": login.json()["csrf_token"]}
+    assert b.get("/api/session").json()["user"]["username"] == "wang"  # the session of A, read on B
+    cls = b.post("/api/classes", json={"name": "理论力学 1 班", "release_policy": "after_each_question"},
+                 headers=teacher_csrf)
+    assert cls.status_code == 201, cls.text
+    code, join = cls.json()["code"], cls.json()["join_code"]
+
+    sa, sb = (httpx.Client(base_url=u, timeout=120) for u in two_instances)
+    enrol = sb.post("/api/enrolments", json={"join_code": join, "student_number": "2024001", "name": "张三",
+                                             "password": password})
+    assert enrol.status_code == 201, enrol.text
+    sa.cookies = sb.cookies
+    csrf = {"X-CSRF-Token": enrol.json()["csrf_token"]}
+    turn = itertools.cycle((sa, sb))
+    created = next(turn).post("/api/attempts", json={"class_code": code}, headers=csrf)
+    assert created.status_code == 201, created.text
+    aid = created.json()["attempt_id"]
+    assert created.json().get("attempt_token") is None  # the session authorises it, no token
+    doc = example("example2_centre_column")
+    r = next(turn).put(f"/api/attempts/{aid}/steps/1", json={"inputs": {}}, headers=csrf)
+    assert r.status_code == 200, r.text
+    for n, keys in DESIGN_PARTS.items():
+        r = next(turn).put(f"/api/attempts/{aid}/steps/{n}", json={"inputs": {k: copy.deepcopy(doc[k])
+                                                                              for k in keys if k in doc}},
+                           headers=csrf)
+        assert r.status_code == 200, (n, r.text)
+    for client in (sa, sb):
+        assert client.get(f"/api/attempts/{aid}").json()["next_step"] == 7
+    # a write without the CSRF token is refused on either instance
+    assert next(turn).put(f"/api/attempts/{aid}/steps/7", json={"inputs": {}}).status_code == 403
+    # the teacher's gradebook, on both instances
+    for client in (a, b):
+        book = client.get(f"/api/classes/{code}/gradebook")
+        assert book.status_code == 200, book.text
+        assert [row["student_number"] for row in book.json()["rows"]] == ["2024001"]
+    # logging out on one instance ends the session on the other
+    assert a.delete("/api/session", headers=teacher_csrf).status_code == 204
+    assert b.get("/api/session").status_code == 401
