@@ -187,6 +187,7 @@ export default {
     generated: "Generated",
   },
   field: {
+    notNumber: "{label}: enter a number (e.g. 12.5), range {r}",
     required: "required",
     range: "range {r}",
   },

@@ -187,6 +187,7 @@ export default {
     generated: "生成时间",
   },
   field: {
+    notNumber: "{label}：请输入一个数（如 12.5 或 12,5），范围 {r}",
     required: "必填",
     range: "范围 {r}",
   },

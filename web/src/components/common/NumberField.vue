@@ -1,7 +1,9 @@
 <script setup lang="ts">
 import { stripSpecRefs } from "../../model/studentText";
-// A numeric input validated as typed: the range is shown, the error sits next to the field.
-import { computed } from "vue";
+// A numeric input validated as typed: the range is shown, the error sits next to the field. The
+// field shows exactly what was typed; text that is not a plain number is refused next to it.
+import { computed, ref, watch } from "vue";
+import { parseNumberText } from "../../model/numberText";
 import { useI18n } from "vue-i18n";
 import { errorMap, state } from "../../stores/experiment";
 import { rangeOf, rangeText } from "../../model/validate";
@@ -15,24 +17,36 @@ const errors = computed(() => errorMap.value[props.field] ?? []);
 const id = computed(() => `f-${props.field.replace(/\./g, "-")}`);
 const tid = computed(() => props.field.replace(/\./g, "-"));
 
+const shown = (v: number | null) => (v === null || Number.isNaN(v) ? "" : String(v));
+const text = ref(shown(model.value));
+const notANumber = computed(() => Number.isNaN(parseNumberText(text.value) as number));
+
 function onInput(ev: Event) {
-  const text = (ev.target as HTMLInputElement).value.trim();
-  model.value = text === "" ? (props.placeholder ? null : Number.NaN) : Number(text);
+  text.value = (ev.target as HTMLInputElement).value;
+  const v = parseNumberText(text.value);
+  model.value = v === null ? (props.placeholder ? null : Number.NaN) : v;
 }
+// a value set from outside (a loaded attempt, a reset) replaces the text; the student's own typing stays
+watch(model, (v) => {
+  const typed = parseNumberText(text.value);
+  const same = typed === v || (typed !== null && Number.isNaN(typed) && Number.isNaN(v as number)) ||
+    (typed === null && (v === null || Number.isNaN(v as number)));
+  if (!same) text.value = shown(v);
+});
 </script>
 
 <template>
-  <div class="field" :class="{ invalid: errors.length }">
+  <div class="field" :class="{ invalid: notANumber || errors.length }">
     <label :for="id">{{ label }}</label>
     <div class="row">
       <input
         :id="id"
         type="text"
         inputmode="decimal"
-        :value="model === null || Number.isNaN(model) ? '' : model"
+        :value="text"
         :placeholder="placeholder"
         :readonly="readonly"
-        :aria-invalid="errors.length > 0"
+        :aria-invalid="notANumber || errors.length > 0"
         :aria-describedby="`${id}-range`"
         :data-testid="`field-${tid}`"
         @input="onInput"
@@ -40,7 +54,10 @@ function onInput(ev: Event) {
       <span class="unit">{{ UNITS[unit] }}</span>
     </div>
     <small :id="`${id}-range`" class="range" v-if="range">{{ $t("field.range", { r: rangeText(range) }) }}</small>
-    <small v-for="e in errors" :key="e.code + e.message" class="error" role="alert" :data-testid="`error-${tid}`">
+    <small v-if="notANumber" class="error" role="alert" :data-testid="`error-${tid}`">
+      {{ $t("field.notNumber", { label, r: range ? rangeText(range) : "" }) }}
+    </small>
+    <small v-for="e in notANumber ? [] : errors" :key="e.code + e.message" class="error" role="alert" :data-testid="`error-${tid}`">
       {{ stripSpecRefs(locale === "en" ? e.message_en : e.message) }}
     </small>
   </div>

@@ -4,6 +4,7 @@ import { computed, reactive } from "vue";
 import { useI18n } from "vue-i18n";
 import { state, submitAnswer } from "../../stores/experiment";
 import { stripSpecRefs } from "../../model/studentText";
+import { parseNumberText } from "../../model/numberText";
 import { formatAny } from "../../model/units";
 import KatexFormula from "./KatexFormula.vue";
 import RichText from "./RichText.vue";
@@ -18,8 +19,8 @@ function submit(qid: string, kind: string) {
   // choice answers are the option id shown (the server knows which one is right)
   const raw = (drafts[qid] ?? "").trim();
   if (kind === "numeric") {
-    const v = Number(raw);
-    if (raw === "" || !Number.isFinite(v)) {
+    const v = parseNumberText(raw);
+    if (v === null || !Number.isFinite(v)) {
       problems[qid] = "quiz.needNumber";
       return;
     }
