@@ -64,8 +64,9 @@ MATRIX: dict[tuple[str, str], tuple[tuple[int, ...], object]] = {
     ("POST", ATTEMPT + "/runs"): ((401, 403, 409, 403, 403, 403, 403), {}),  # allowed, but step 9 not reached
     ("POST", ATTEMPT + "/questions/{question_id}/answer"): ((401, 403, 409, 403, 403, 403, 403), {"answer": 1.0}),
     ("POST", ATTEMPT + "/finish"): ((401, 403, 409, 403, 403, 403, 403), None),
-    # the explorer: the attempt's student once it is finished (409 before), its teacher and admins any time
-    ("GET", ATTEMPT + "/explorer"): ((401, 403, 409, 403, 200, 403, 200), None),
+    # the explorer: the attempt's student once it is finished (409 before), its teacher and admins any
+    # time (here 422: the world's attempt has no design yet)
+    ("GET", ATTEMPT + "/explorer"): ((401, 403, 409, 403, 422, 403, 422), None),
     ("POST", "/api/classes/{code}/explorer"): (READ_CLASS, lambda w, a: example("example2_centre_column")),
     ("GET", "/ilab"): ((404,) * 7, None),  # the adapter is off in the tests (test_ilab.py turns it on)
     ("GET", ATTEMPT + "/ilab"): ((401, 403, 403, 403, 200, 403, 200), None),  # the outbox: teacher, admin

@@ -63,19 +63,21 @@ def test_finished_attempt_explorer_ranks_its_layout(client):
     assert slope[2]["s_bar"] == pytest.approx(0.8227019558064943, abs=1e-12)
 
 
-def test_teacher_opens_the_explorer_for_a_class_design(client):
-    cls = client.post("/api/classes", json={"name": "1 班", "teacher_name": "王老师",
-                                            "settings": {"gait": {"mu": 0.5}}}).json()
+def test_teacher_opens_the_explorer_for_a_class_design(app, client):
+    import people
+
+    t = people.teacher(app)
+    cls = people.new_class(t, settings={"gait": {"mu": 0.5}})
     url = f"/api/classes/{cls['code']}/explorer"
     doc = example(EX2)
-    assert client.post(url, json=doc).status_code == 403
-    assert client.post(url, json=doc, headers={"X-Teacher-Token": "wrong"}).status_code == 403
-    r = client.post(url, json=doc, headers={"X-Teacher-Token": cls["teacher_token"]})
+    assert client.post(url, json=doc).status_code == 401  # no session
+    assert people.teacher(app, "liu").post(url, json=doc).status_code == 403  # another teacher
+    r = t.post(url, json=doc)
     assert r.status_code == 200, r.text
     view = r.json()
     assert view["design"]["gait"]["mu"] == 0.5  # the class settings apply
     assert view["own"]["s_bar"] == pytest.approx(0.8227019558064943, abs=1e-12)  # μ does not enter s̄
-    bad = client.post(url, json={**doc, "slope_deg": 45}, headers={"X-Teacher-Token": cls["teacher_token"]})
+    bad = t.post(url, json={**doc, "slope_deg": 45})
     assert bad.status_code == 422 and bad.json()["errors"][0]["field"] == "slope_deg"
-    nojson = client.post(url, content=b"{", headers={"X-Teacher-Token": cls["teacher_token"]})
+    nojson = t.post(url, content=b"{", headers={"Content-Type": "application/json"})
     assert nojson.status_code == 422 and nojson.json()["errors"][0]["code"] == "E_JSON"

@@ -81,8 +81,12 @@ def test_a_chunked_body_is_cut_off_while_it_is_read(make_client):
 
 
 def test_a_validation_error_echoes_only_a_prefix(make_client):
+    import people
+
     c = make_client()
-    r = c.post("/api/classes", json={"name": "x" * 400_000, "teacher_name": "王"})
+    people.add_account(c.app, "wang", "teacher")
+    t = people.Browser(c.app).login("wang")
+    r = t.post("/api/classes", json={"name": "x" * 400_000})
     assert r.status_code == 422
     assert len(r.content) < 2000, len(r.content)
     assert "400000 characters" in r.json()["errors"][0]["message_en"]
@@ -260,8 +264,9 @@ def test_a_full_queue_is_503_with_retry_after_and_health_still_answers(make_clie
 
 
 def test_a_simulation_over_its_time_limit_is_stopped_and_the_worker_replaced(make_client):
-    c = make_client(sim_workers=1, sim_timeout_s=0.3)
-    r = c.post("/api/simulations", json={**doc_with(0.001, 24.9), "timeseries_stride": 1000})
+    # 480,001 samples (a budget raised for the test): seconds even for the compiled engine, ≫ 0.3 s
+    c = make_client(sim_workers=1, sim_timeout_s=0.3, sample_budget=500_000)
+    r = c.post("/api/simulations", json={**doc_with(0.001, 60.0), "timeseries_stride": 1000})
     assert r.status_code == 503 and r.json()["errors"][0]["code"] == "E_TIMEOUT"
     assert "0.3" in r.json()["errors"][0]["message_en"]
     r = c.post("/api/simulations", json={**example("example2_centre_column"), "dt_s": 0.1,
