@@ -30,13 +30,23 @@ def _is_file(database_url: str) -> bool:
     return bool(path) and path != ":memory:" and "mode=memory" not in database_url
 
 
-def make_engine(database_url: str) -> Engine:
+def pool_capacity(engine: Engine) -> int | None:
+    """The most connections ``engine``'s pool hands out at once (None: no bound, e.g. in-memory SQLite)."""
+    size, overflow = getattr(engine.pool, "size", None), getattr(engine.pool, "_max_overflow", None)
+    if not callable(size) or overflow is None or overflow < 0:
+        return None
+    return size() + overflow
+
+
+def make_engine(database_url: str, pool_size: int = POOL_SIZE, max_overflow: int = POOL_OVERFLOW,
+                pool_timeout: float = 60) -> Engine:
     """An engine for ``database_url``; SQLite gets foreign keys, a busy timeout, write-ahead logging
-    and full fsync (one fsync of the log per commit: durable, and readers never wait for a writer)."""
+    and full fsync (one fsync of the log per commit: durable, and readers never wait for a writer).
+    The request handlers hold at most ``pool_capacity`` sessions at once (``deps.get_session``)."""
     if database_url.startswith("sqlite"):
         _make_sqlite_dir(database_url)
         engine = create_engine(database_url, connect_args={"check_same_thread": False, "timeout": 30},
-                               **({"pool_size": POOL_SIZE, "max_overflow": POOL_OVERFLOW, "pool_timeout": 60}
+                               **({"pool_size": pool_size, "max_overflow": max_overflow, "pool_timeout": pool_timeout}
                                   if _is_file(database_url) else {}))
 
         @event.listens_for(engine, "connect")
@@ -55,8 +65,8 @@ def make_engine(database_url: str) -> Engine:
                 conn.exec_driver_sql("BEGIN IMMEDIATE")
 
         return engine
-    return create_engine(database_url, pool_pre_ping=True, pool_size=POOL_SIZE, max_overflow=POOL_OVERFLOW,
-                         pool_timeout=60)
+    return create_engine(database_url, pool_pre_ping=True, pool_size=pool_size, max_overflow=max_overflow,
+                         pool_timeout=pool_timeout)
 
 
 def make_sessionmaker(engine: Engine) -> sessionmaker[Session]:

@@ -1,16 +1,18 @@
 """Dependency aliases, the session look-up with its CSRF check, and the one ownership check of the API."""
 from __future__ import annotations
 
+import asyncio
 import hmac
 import uuid
-from collections.abc import Iterator
+import weakref
+from collections.abc import AsyncIterator
 from dataclasses import dataclass
 from typing import Annotated
 
 from fastapi import Depends, Header, Request
 from sqlalchemy.orm import Session
 
-from quadlab.service import accounts
+from quadlab.service import accounts, db
 from quadlab.service.accounts import AuthConfig, Principal
 from quadlab.service.errors import ApiError, forbidden, not_found
 from quadlab.service.models import Attempt, SchoolClass
@@ -19,14 +21,44 @@ from quadlab.service.security import csrf_for, token_matches
 WRITES = frozenset({"POST", "PUT", "PATCH", "DELETE"})
 
 
-def get_session(request: Request) -> Iterator[Session]:
-    """One session per request; a write commits once (services), anything unfinished is rolled back."""
+_GATES: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
+
+
+def _gate(request: Request) -> asyncio.Semaphore | None:
+    """The event loop's semaphore of the app's sessions, as many as its pool has connections."""
+    capacity = db.pool_capacity(request.app.state.engine)
+    if capacity is None:
+        return None
+    gates = _GATES.setdefault(asyncio.get_running_loop(), {})
+    key = id(request.app.state.engine)
+    if key not in gates:
+        gates[key] = asyncio.Semaphore(capacity)
+    return gates[key]
+
+
+async def get_session(request: Request) -> AsyncIterator[Session]:
+    """One session per request; a write commits once (services), anything unfinished is rolled back.
+
+    At most as many requests hold a session as the pool has connections; the others wait here, on
+    the event loop, holding neither a thread nor a connection. Without this gate a burst deadlocks
+    (issue 7's load test: 97 × 500 ``QueuePool limit … timed out``): a request keeps its connection
+    from the handler until its session is closed, and in between awaits a thread of the request
+    thread pool (response validation, the dependency's exit) while every thread waits in the pool
+    for a connection. The session is closed on the event loop (returning a connection: no I/O wait).
+    """
+    gate = _gate(request)
+    if gate is not None:
+        await gate.acquire()
     session = request.app.state.sessionmaker()
     try:
         yield session
     finally:
-        session.rollback()
-        session.close()
+        try:
+            session.rollback()
+            session.close()
+        finally:
+            if gate is not None:
+                gate.release()
 
 
 SessionDep = Annotated[Session, Depends(get_session)]

@@ -315,6 +315,7 @@ def run_attempt(session: Session, attempt: Attempt, stride: int,
     _require_open(attempt)
     _require_reached(attempt, S.WALK_STEP)
     design = design_of(attempt)
+    session.commit()  # end the read: no connection is held while the simulation waits in the queue and runs
     result = simulate({**design, "timeseries_stride": stride})
     if result["status"] == "invalid_input":
         raise invalid_design(result["errors"])
