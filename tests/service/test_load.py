@@ -40,3 +40,39 @@ def test_a_run_holds_no_connection_while_it_simulates(app, client):
         assert session.get(Attempt, s.id).graded_run_id == run.id
     finally:
         session.close()
+
+
+def test_an_idle_connection_outlives_the_clients_keep_alive(tmp_path):
+    """A connection idle 6 s (past httpx's 5-s keep-alive and uvicorn's default 5 s) is still served:
+    the client, not the server, closes idle connections, so a reuse never races the server's close."""
+    import socket
+    import time
+
+    from servers import start_server, stop
+
+    proc, url = start_server(f"sqlite:///{tmp_path / 'k.db'}", tmp_path)
+    try:
+        host, port = url.removeprefix("http://").split(":")
+        request = f"GET /api/health HTTP/1.1\r\nHost: {host}\r\n\r\n".encode()
+
+        def answer(sock) -> bytes:
+            data = b""
+            while not data.endswith(b'{"status":"ok"}'):
+                chunk = sock.recv(4096)
+                if not chunk:
+                    return data  # closed by the server
+                data += chunk
+            return data
+
+        with socket.create_connection((host, int(port)), timeout=10) as sock:
+            sock.sendall(request)
+            assert answer(sock).startswith(b"HTTP/1.1 200")
+            time.sleep(6.0)
+            try:
+                sock.sendall(request)
+                second = answer(sock)
+            except OSError:
+                second = b""
+            assert second.startswith(b"HTTP/1.1 200"), "the server closed the idle connection"
+    finally:
+        stop(proc)

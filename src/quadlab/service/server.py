@@ -20,6 +20,10 @@ from quadlab.service.procs import die_with_parent
 
 _ENV_URL, _ENV_STATIC = "QUADLAB_SERVE_DATABASE_URL", "QUADLAB_SERVE_STATIC_DIR"
 ENV_WEB_WORKERS = "QUADLAB_WEB_WORKERS"
+# An idle connection stays open this long. Longer than a client keeps one idle (httpx 5 s, browsers,
+# proxies' upstream pools): the client closes first. With uvicorn's 5 s a client reusing a connection
+# idle ~5 s (a student's think time) raced the server's close: ReadError (issue 7's load test).
+ENV_KEEP_ALIVE, KEEP_ALIVE_S = "QUADLAB_KEEP_ALIVE_S", 75
 
 
 def serve(host: str = "127.0.0.1", port: int = 8000, database_url: str | None = None,
@@ -42,7 +46,7 @@ def serve(host: str = "127.0.0.1", port: int = 8000, database_url: str | None = 
         log_level=os.environ.get("QUADLAB_LOG_LEVEL", "info"),
         proxy_headers=True, forwarded_allow_ips=os.environ.get("QUADLAB_FORWARDED_ALLOW_IPS", "127.0.0.1,::1"),
         timeout_worker_healthcheck=int(os.environ.get("QUADLAB_WORKER_HEALTHCHECK_S", "10")),
-        timeout_keep_alive=5)
+        timeout_keep_alive=int(os.environ.get(ENV_KEEP_ALIVE, str(KEEP_ALIVE_S))))
     sock = config.bind_socket()
     Multiprocess(config, sockets=[sock]).run()  # the supervisor even for one worker: it replaces a hung one
 
