@@ -76,3 +76,43 @@ def test_an_idle_connection_outlives_the_clients_keep_alive(tmp_path):
             assert second.startswith(b"HTTP/1.1 200"), "the server closed the idle connection"
     finally:
         stop(proc)
+
+
+def test_an_identical_simulation_is_answered_from_the_cache(monkeypatch):
+    """The second request of the same prepared document is the first one's answer, without the pool;
+    another document (here another stride) or the other response form is computed."""
+    from quadlab.engine.inputs import example_input
+    from quadlab.service import simulation
+    from quadlab.service.config import OpsConfig
+
+    from quadlab.service.pool import Outcome, _work
+
+    calls = []
+
+    class CountingPool:
+        def simulate(self, doc, samples, ticket=None, compact=False):
+            calls.append((doc["timeseries_stride"], compact))
+            return Outcome(*_work(doc, compact), 0.0)  # the worker's own function, in this process
+
+    monkeypatch.setattr(simulation, "pool_of", lambda config: CountingPool())
+    monkeypatch.setattr(simulation, "RESULTS", simulation.ResultCache(max_bytes=64 << 20))
+    doc = {**example_input(2), "timeseries_stride": 10}
+    first = simulation.simulate_light(doc, OpsConfig())
+    again = simulation.simulate_light(dict(reversed(list(doc.items()))), OpsConfig())  # same document, keys reordered
+    assert calls == [(10, False)]
+    assert again.body == first.body and again["summary"] == first["summary"] and again.stride == 10
+    simulation.simulate_light({**doc, "timeseries_stride": 20}, OpsConfig())
+    simulation.simulate_light(doc, OpsConfig(), compact=True)
+    assert calls == [(10, False), (20, False), (10, True)]
+
+
+def test_the_result_cache_is_bounded_in_bytes():
+    from quadlab.service.simulation import ResultCache
+
+    cache = ResultCache(max_bytes=1000)
+    for i in range(10):
+        cache.put(bytes([i]), {"i": i}, b"x" * 299)  # 300 bytes each with its 1-byte key
+    assert len(cache) == 3 and cache.get(bytes([9])) == ({"i": 9}, b"x" * 299)
+    assert cache.get(bytes([0])) is None  # the least recently used went first
+    cache.put(b"big", {}, b"x" * 2000)  # larger than the whole cache: not kept
+    assert cache.get(b"big") is None and len(cache) == 3

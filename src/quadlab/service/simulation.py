@@ -7,8 +7,12 @@ time-series stride so the response stays under ``max_response_bytes``.
 from __future__ import annotations
 
 import gzip
+import threading
+from collections import OrderedDict
 from dataclasses import dataclass
 from typing import Any
+
+import orjson
 
 import quadlab
 from quadlab.engine.inputs import validate
@@ -18,6 +22,50 @@ from quadlab.service.config import OpsConfig
 from quadlab.service.pool import SimulationPool, get_pool
 
 GZIP_LEVEL = 4  # 15 MB of result JSON → ≈ 1.6 MB; zlib releases the interpreter while it works
+
+
+class ResultCache:
+    """The finished simulations of this process, least recently used first, at most ``max_bytes``
+    of response bodies: keyed by the canonical JSON of the prepared document (sorted keys, stride
+    included) and the response form. The engine is deterministic, so a hit is the same answer; the
+    cache is recomputable (nothing in it outlives the process or matters to another instance). The
+    preview, the recorded run and the step pages simulate the same design again and again."""
+
+    def __init__(self, max_bytes: int) -> None:
+        self.max_bytes = max_bytes
+        self._items: OrderedDict[bytes, tuple[dict[str, Any], bytes]] = OrderedDict()
+        self._bytes = 0
+        self._lock = threading.Lock()
+
+    @staticmethod
+    def key(doc: dict[str, Any], compact: bool) -> bytes:
+        return orjson.dumps(doc, option=orjson.OPT_SORT_KEYS) + (b"|compact" if compact else b"|json")
+
+    def get(self, key: bytes) -> tuple[dict[str, Any], bytes] | None:
+        with self._lock:
+            hit = self._items.get(key)
+            if hit is not None:
+                self._items.move_to_end(key)
+            return hit
+
+    def put(self, key: bytes, light: dict[str, Any], body: bytes) -> None:
+        size = len(body) + len(key)
+        if size > self.max_bytes:
+            return
+        with self._lock:
+            if key in self._items:
+                return
+            self._items[key] = (light, body)
+            self._bytes += size
+            while self._bytes > self.max_bytes:
+                k, (_, b) = self._items.popitem(last=False)
+                self._bytes -= len(b) + len(k)
+
+    def __len__(self) -> int:
+        return len(self._items)
+
+
+RESULTS = ResultCache(max_bytes=64 << 20)  # per web process
 
 
 @dataclass
@@ -62,7 +110,14 @@ def simulate_light(doc: dict[str, Any], config: OpsConfig, ticket: str | None = 
         out = Simulated(prepared)
         out.body = quadlab.dumps(prepared)
         return out
+    key = RESULTS.key(prepared.doc, compact)
+    hit = RESULTS.get(key)
+    if hit is not None:
+        out = Simulated(hit[0])
+        out.body, out.stride, out.samples = hit[1], prepared.stride, prepared.samples
+        return out
     outcome = pool_of(config).simulate(prepared.doc, prepared.samples, ticket=ticket, compact=compact)
+    RESULTS.put(key, outcome.light, outcome.body)
     out = Simulated(outcome.light)
     out.body, out.stride, out.samples, out.waited_s = outcome.body, prepared.stride, prepared.samples, outcome.waited_s
     return out
