@@ -190,10 +190,9 @@ export class RobotScene {
     if (this.width > 0) this.renderer.setSize(this.width, this.height, false)
   }
 
-  /** Draw one frame (WebGL and labels). */
+  /** Draw one frame (WebGL and labels); the caller's loop updates the controls. */
   render(): void {
     if (this.disposed) return
-    this.controls.update()
     this.renderer.render(this.scene, this.camera)
     // triangles of the last frame, read by benchmarks/web_fps.mjs for the quality sheet (docs/quality.md)
     const triangles = String(this.renderer.info.render.triangles)

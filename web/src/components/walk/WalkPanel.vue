@@ -123,9 +123,7 @@ function frame(now: number) {
     if (clock.playing) sc.adapt(elapsed)
     if (sc.controls.update()) dirty = true
     if (dirty || clock.playing) {
-      sc.renderer.render(sc.scene, sc.camera)
-      sc.labelRenderer.render(sc.scene, sc.camera)
-      sc.declutterLabels()
+      sc.render()
       dirty = false
     }
   }
