@@ -73,3 +73,13 @@ def client(app):
 
     with TestClient(app) as c:
         yield c
+
+
+@pytest.fixture(autouse=True)
+def _fresh_result_cache():
+    """Each test starts with an empty simulation cache: the cache is per process, and the tests of
+    one process build many apps (a document cached by one test must not answer another's)."""
+    from quadlab.service import simulation
+
+    simulation.RESULTS.clear()
+    yield

@@ -61,6 +61,11 @@ class ResultCache:
                 k, (_, b) = self._items.popitem(last=False)
                 self._bytes -= len(b) + len(k)
 
+    def clear(self) -> None:
+        with self._lock:
+            self._items.clear()
+            self._bytes = 0
+
     def __len__(self) -> int:
         return len(self._items)
 
