@@ -28,6 +28,7 @@ vi.mock('../../scene/RobotScene', () => {
     adapt = vi.fn()
     restoreResolution = vi.fn()
     declutterLabels = vi.fn()
+    render = vi.fn()
     setInstrumentNames = vi.fn()
     dispose = vi.fn()
     constructor(doc: any, public options: any) {
