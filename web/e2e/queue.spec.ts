@@ -12,15 +12,17 @@ test("a student waiting for a simulation sees the place and the expected wait", 
   await intro(page, "赵六", "20260004");
   await next(page, 2);
   await page.getByTestId("gravity-moon").check();
-  await page.getByTestId("field-slope_deg").fill("10");
+  // a slope no other spec uses: the server's result cache must not answer this design at once
+  await page.getByTestId("field-slope_deg").fill("9.5");
   await next(page, 3);
   await next(page, 4);
   await placeInstruments(page, LAYOUT_CENTRE, 0);
   await next(page, 5);
   await next(page, 6);
-  // other users fill the pool: 199,201 samples each (T_su = T_sw = 24.9 s at Δt = 1 ms)
-  const big = { ...example, dt_s: 0.001, gait: { T_su_s: 24.9, T_sw_s: 24.9 }, timeseries_stride: 1000 };
-  const others = Array.from({ length: 4 }, () => request.post("/api/simulations", { data: big, timeout: 170_000 }));
+  // other users fill the pool: about 480,000 samples each (T_su = T_sw ≈ 60 s at Δt = 1 ms; the e2e
+  // server's budget allows it), eight different designs — seconds of work even for the compiled engine
+  const big = (i: number) => ({ ...example, dt_s: 0.001, gait: { T_su_s: 60 - i / 10, T_sw_s: 60 - i / 10 }, timeseries_stride: 1000 });
+  const others = Array.from({ length: 8 }, (_, i) => request.post("/api/simulations", { data: big(i), timeout: 170_000 }));
   await expect.poll(async () => (await (await request.get("/api/queue")).json()).waiting, { timeout: 30_000 }).toBeGreaterThan(0);
   await page.getByTestId("btn-next").click();
   const shown = page.getByTestId("queue-status");

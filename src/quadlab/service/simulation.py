@@ -7,6 +7,7 @@ time-series stride so the response stays under ``max_response_bytes``.
 from __future__ import annotations
 
 import gzip
+import os
 import threading
 from collections import OrderedDict
 from dataclasses import dataclass
@@ -70,7 +71,8 @@ class ResultCache:
         return len(self._items)
 
 
-RESULTS = ResultCache(max_bytes=64 << 20)  # per web process
+# per web process; QUADLAB_RESULT_CACHE_BYTES sets its size (0 turns it off; docs/deploy.md)
+RESULTS = ResultCache(max_bytes=int(os.environ.get("QUADLAB_RESULT_CACHE_BYTES", 64 << 20)))
 
 
 @dataclass
