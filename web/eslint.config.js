@@ -14,7 +14,7 @@ import layers from "./eslint/layers.js";
 export default defineConfig(
   {
     // generated files (their generators own their form) and build output
-    ignores: ["dist/**", "src/api/schema.d.ts", "src/model/generated/**", "**/__fixtures__/**"],
+    ignores: ["dist/**", "src/model/generated/**", "**/__fixtures__/**"],
   },
   js.configs.recommended,
   tseslint.configs.recommended,

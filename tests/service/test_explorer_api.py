@@ -8,6 +8,8 @@ from conftest import example
 from student import Student
 from test_attempts import _answer_all
 
+from quadlab.service.schemas import ExplorerView
+
 EX2 = "example2_centre_column"
 
 
@@ -48,6 +50,7 @@ def test_finished_attempt_explorer_ranks_its_layout(client):
     r = client.get(s.url("/explorer"), headers=s.headers)
     assert r.status_code == 200, r.text
     view = r.json()
+    ExplorerView.model_validate(view)  # the body is the published schema (no key more, none missing)
     assert view["layouts"] == 35280 and view["distinct"] == 18024
     assert sum(view["counts"].values()) == 35280
     own = view["own"]
@@ -75,6 +78,7 @@ def test_teacher_opens_the_explorer_for_a_class_design(app, client):
     r = t.post(url, json=doc)
     assert r.status_code == 200, r.text
     view = r.json()
+    ExplorerView.model_validate(view)
     assert view["design"]["gait"]["mu"] == 0.5  # the class settings apply
     assert view["own"]["s_bar"] == pytest.approx(0.8227019558064943, abs=1e-12)  # μ does not enter s̄
     bad = t.post(url, json={**doc, "slope_deg": 45})

@@ -1,4 +1,4 @@
-"""The front end's committed OpenAPI schema (web/openapi.json, from which web/src/api/schema.d.ts is
+"""The front end's committed OpenAPI schema (web/openapi.json, from which web/src/model/generated/openapi.d.ts is
 generated) is the service's own: regenerate both when an endpoint changes."""
 import json
 from pathlib import Path

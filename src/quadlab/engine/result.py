@@ -144,6 +144,11 @@ def or_null(item: dict) -> dict:
     return {"anyOf": [item, {"type": "null"}]}
 
 
+def tuple_of(item: dict, count: int) -> dict:
+    """``count`` values of ``item`` as a tuple (``prefixItems``; TypeScript gets ``[T, T, T]``)."""
+    return {"type": "array", "prefixItems": [item] * count, "items": False, "minItems": count, "maxItems": count}
+
+
 def obj(fields: tuple[tuple[str, dict], ...], required: bool = True) -> dict:
     """A closed object schema from (key, schema) pairs, in document order."""
     out: dict[str, Any] = {"type": "object", "properties": dict(fields)}
@@ -220,9 +225,7 @@ EXTENSION_SERIES = (  # from Extensions (§6.4)
     Series("qp_contact_force_B_N", "qp_contact_force_B", 1.0, or_null(LEGS_VEC3), "lift_off_nan"),
     Series("unilateral_ok", "unilateral_ok", 1.0, BOOL_OR_NULL, "lift_off"),
     Series("actuator_torque_Nm", "actuator_torque", 1.0,  # per-leg nulls (E4 at lift-off)
-           {"type": "array", "items": or_null({"type": "array", "items": {"type": ["number", "null"]},
-                                               "minItems": 2, "maxItems": 2}),
-            "minItems": 4, "maxItems": 4}),
+           tuple_of(or_null(tuple_of({"type": ["number", "null"]}, 2)), 4)),
     Series("vertical_force_negative", "vertical_force_negative", 1.0, BOOL),
     Series("horizontal_force_residual_N", "horizontal_force_residual", 1.0, NUMBER),
 )
@@ -521,6 +524,7 @@ def _array(item: dict, count: int) -> dict:
     return {"type": "array", "items": item, "minItems": count, "maxItems": count}
 
 
+
 WHERE_FIELDS = (  # _where: a sample's place in the schedule
     ("t_s", NONNEG),
     ("sample_index", {"type": "integer", "minimum": 0}),
@@ -536,13 +540,13 @@ STAGE_FIELDS = (  # _summary_head's stages, completed by _stage_statistics
     ("index", LEG),
     ("name", {"enum": sorted({name for name, _, _ in STAGES})}),
     ("swing_leg", LEG),
-    ("support_legs", _array(LEG, 3)),
+    ("support_legs", tuple_of(LEG, 3)),
     ("t_support_start_s", NONNEG),
     ("t_swing_start_s", NONNEG),
     ("t_end_s", NONNEG),
     ("body_start_mm", VEC3),
     ("body_target_mm", VEC3),
-    ("body_target_segment_mm", _array({"type": "number"}, 2)),
+    ("body_target_segment_mm", tuple_of({"type": "number"}, 2)),
     ("body_target_unclipped_x_mm", NUMBER),
     ("body_target_objective_mm", NONNEG),
     ("swing_hip_foot_F_mm", VEC3),
@@ -572,7 +576,7 @@ FIRST_EXIT_FIELDS = WHERE_FIELDS + (  # _first_exit
     ("reason", {"enum": ["zmp_outside", "lift_off"]}),
     ("margin_mm", or_null({"type": "number", "maximum": 0})),
     ("zmp_mm", VEC3_OR_NULL),
-    ("edge_feet", {**or_null(_array(LEG, 2)), "description": "legs [A, B] of the support-polygon edge "
+    ("edge_feet", {**or_null(tuple_of(LEG, 2)), "description": "legs [A, B] of the support-polygon edge "
                                                              "the ZMP crossed (null for lift_off)"}),
 )
 UNREACHABLE_FIELDS = WHERE_FIELDS + (  # document(unreachable=...)
@@ -614,25 +618,28 @@ EXTENSION_SUMMARY_FIELDS = (  # extension_summary
 RUN_STATUSES = ("completed", "fell", "unreachable")
 DEFS = {
     "number": {"type": "number"},
-    "vec3": _array({"type": "number"}, 3),
-    "vec3_or_null": or_null(_array({"type": "number"}, 3)),
-    "legs_vec3": _array(_array({"type": "number"}, 3), 4),
-    "legs_pair": _array(_array({"type": "number"}, 2), 4),
-    "legs_scalar": _array({"type": "number"}, 4),
+    "vec3": tuple_of({"type": "number"}, 3),
+    "vec3_or_null": or_null(VEC3),
+    "legs_vec3": tuple_of(VEC3, 4),
+    "legs_pair": tuple_of(tuple_of({"type": "number"}, 2), 4),
+    "legs_scalar": tuple_of({"type": "number"}, 4),
     "stage_index": {"type": "integer", "minimum": 0, "maximum": 4},
     "phase": {"enum": PHASES.tolist()},
     "phase_label": {"enum": list(PHASE_LABELS)},
     "legs_jacobian": {"type": "array",
                       "description": "per leg the 2×2 Jacobian [[∂x/∂α, ∂x/∂β], [∂z/∂α, ∂z/∂β]] of "
                                      "^F Q_iP_i, mm/rad",
-                      "items": _array(_array({"type": "number"}, 2), 2), "minItems": 4, "maxItems": 4},
+                      **tuple_of(tuple_of(tuple_of({"type": "number"}, 2), 2), 4)},
 }
 
 
-def _series_object(tables: tuple[tuple[Series, ...], ...]) -> dict:
-    return {"type": "object",
-            "properties": {s.key: {"type": "array", "items": s.item} for t in tables for s in t},
-            "additionalProperties": False}
+def _series_object(tables: tuple[tuple[Series, ...], ...], required: tuple[tuple[Series, ...], ...] = ()) -> dict:
+    out = {"type": "object",
+           "properties": {s.key: {"type": "array", "items": s.item} for t in tables for s in t},
+           "additionalProperties": False}
+    if required:
+        out["required"] = _keys(*required)
+    return out
 
 
 def _keys(*tables: tuple[Series, ...]) -> list[str]:
@@ -641,17 +648,16 @@ def _keys(*tables: tuple[Series, ...]) -> list[str]:
 
 def _status_rules() -> list[dict]:
     """What each status implies (§4.21, §6.2): which series exist, which summary keys are null."""
-    kin = _keys(SCHEDULE_SERIES, KINEMATIC_SERIES)
     return [
         {"if": {"properties": {"status": {"const": "unreachable"}}},
          "then": {"properties": {
-             "timeseries": {"required": kin, "not": {"anyOf": [
+             "timeseries": {"not": {"anyOf": [
                  {"required": [k]} for k in _keys(EVALUATION_SERIES, KNOWLEDGE_SERIES)]}},
              "extensions": {"properties": {"timeseries": {"maxProperties": 0}}},
              "summary": {"properties": {"unreachable": {"type": "object"}, "first_exit": {"type": "null"},
                                         "s_bar": {"type": "null"}, "fell": {"const": False}}}}},
          "else": {"properties": {
-             "timeseries": {"required": kin + _keys(EVALUATION_SERIES, KNOWLEDGE_SERIES)},
+             "timeseries": {"required": _keys(EVALUATION_SERIES, KNOWLEDGE_SERIES)},
              "extensions": {"properties": {"timeseries": {"required": _keys(EXTENSION_SERIES)}}},
              "summary": {"properties": {"unreachable": {"type": "null"}}}}}},
         {"if": {"properties": {"status": {"const": "fell"}}},
@@ -677,7 +683,9 @@ def schema(replay: dict | None = None) -> dict[str, Any]:
         "status": {"enum": list(RUN_STATUSES)},
         "input": INPUT_SCHEMA,
         "summary": obj(SUMMARY_FIELDS),
-        "timeseries": _series_object((SCHEDULE_SERIES, KINEMATIC_SERIES, EVALUATION_SERIES, KNOWLEDGE_SERIES)),
+        # the schedule and kinematic series are in every run; the rest as _status_rules says
+        "timeseries": _series_object((SCHEDULE_SERIES, KINEMATIC_SERIES, EVALUATION_SERIES, KNOWLEDGE_SERIES),
+                                     required=(SCHEDULE_SERIES, KINEMATIC_SERIES)),
         "extensions": obj((("summary", obj(EXTENSION_SUMMARY_FIELDS)),
                            ("timeseries", _series_object((EXTENSION_SERIES,))))),
     }

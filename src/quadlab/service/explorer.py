@@ -30,8 +30,7 @@ SWEEPS = {"slope_deg": [0, 5, 10, 15, 20, 25, 30],
           "gravity.g_mps2": [0.5, 1.62, 3.721, 6.0, 9.80665, 15.0, 20.0],
           "gait.T_su_s": [2, 4, 6, 8, 10, 15, 20],
           "gait.T_sw_s": [2, 4, 6, 8, 10, 15, 20]}
-VIEW_DOC = {"content": {"application/json": {"schema": {
-    "type": "object", "description": "the explorer view (docs/api.md, Design explorer)"}}}}
+VIEW_DOC = {"model": schemas.ExplorerView}
 
 
 def explorer_view(design: dict[str, Any]) -> dict[str, Any]:

@@ -427,6 +427,82 @@ class AnswerResult(QuestionView):
     quiz_points: int | None
 
 
+# --- the design explorer (service/explorer.py, engine/explore.py) ------------------------------------
+
+RunStatus = Literal["completed", "fell", "unreachable"]
+PhaseLabel = Literal["INIT", "SU1", "BL", "SU2", "BR", "SU3", "FL", "SU4", "FR"]
+UNREACHABLE_DOC = "as `summary.unreachable` of the result document (SPEC §6.2), or null"
+
+
+class _View(BaseModel):
+    """A response body with exactly these keys (additionalProperties: false in OpenAPI)."""
+    model_config = ConfigDict(extra="forbid")
+
+
+class ExplorerExit(_View):
+    """The first fall of a layout or a sweep point, as `summary.first_exit` (SPEC §6.2) without the ZMP."""
+    t_s: float
+    sample_index: int
+    stage: int
+    phase: Literal["initial", "support", "swing"]
+    phase_label: PhaseLabel
+    reason: Literal["zmp_outside", "lift_off"]
+    margin_mm: float | None
+
+
+class ExplorerRow(_View):
+    """One distinct layout (equal layouts counted together), in rank order."""
+    rank: int
+    count: int = Field(description="layouts with the same result (mirror images, equal masses)")
+    layout: dict[str, str]
+    mass_instruments_kg: float
+    frame_com_F_mm: list[float] = Field(description="ᶠ CoM of the loaded frame [x, y, 0], mm")
+    status: RunStatus
+    s_bar: float | None
+    stability_points: float
+    first_exit: ExplorerExit | None
+    unreachable: dict[str, Any] | None = Field(description=UNREACHABLE_DOC)
+
+
+class OwnRow(ExplorerRow):
+    layouts_better: int = Field(description="layouts that rank above the attempt's")
+
+
+class SweepPoint(_View):
+    """The design with one input changed: s̄ and the first fall, or the errors of an invalid value."""
+    value: float
+    status: Literal["completed", "fell", "unreachable", "invalid_input"]
+    s_bar: float | None = None
+    stability_points: float | None = None
+    first_exit: ExplorerExit | None = None
+    unreachable: dict[str, Any] | None = Field(default=None, description=UNREACHABLE_DOC)
+    min_margin_mm: float | None = None
+    errors: list[ApiErrorItem] | None = None
+
+
+class Distribution(_View):
+    edges: list[float] = Field(description="41 bin edges of s̄")
+    counts: list[int] = Field(description="layouts per bin")
+
+
+class ExplorerCounts(_View):
+    completed: int
+    fell: int
+    unreachable: int
+
+
+class ExplorerView(_View):
+    """The explorer view (docs/api.md, Design explorer)."""
+    design: InputDocumentJSON
+    layouts: int
+    distinct: int
+    counts: ExplorerCounts
+    own: OwnRow | None
+    best: list[ExplorerRow]
+    distribution: Distribution | None
+    sweeps: dict[str, list[SweepPoint]] = Field(description="dotted input path -> the sweep's points")
+
+
 # --- designs -------------------------------------------------------------------------------------
 
 class DesignShared(BaseModel):

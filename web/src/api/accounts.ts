@@ -2,6 +2,7 @@
 // (docs/api.md, "Accounts and sessions" onwards). Authentication (cookie + X-CSRF-Token on every
 // write) is added in one place, src/api/client.ts.
 import { ApiError, request, type Schemas } from "./client";
+import type { ResultDoc } from "../model/result";
 
 export type User = Schemas["UserView"];
 export type Role = User["role"];
@@ -80,8 +81,9 @@ export const gradebook = (code: string, query: string) =>
 // --- a teacher's view of one attempt ----------------------------------------------------------------
 
 export const attemptEvents = (id: string) => json<StepEvent[]>(request("GET", `/api/attempts/${enc(id)}/events`));
+/** GET /api/attempts/{id}/runs/{run_id}: a recorded run's result document (SPEC §6). */
 export const runResult = (id: string, runId: number, stride: number, token?: string | null) =>
-  json<Record<string, unknown>>(
+  json<ResultDoc>(
     request(
       "GET",
       `/api/attempts/${enc(id)}/runs/${runId}?timeseries_stride=${stride}`,

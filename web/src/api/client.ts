@@ -1,11 +1,11 @@
 // openapi-fetch client over the types generated from the service's OpenAPI schema
-// (`npm run gen:api`: openapi.json -> schema.d.ts). No hand-written request types.
+// (`npm run gen:api`: openapi.json -> model/generated/openapi.d.ts). No hand-written request types.
 //
 // The one place that authenticates requests: the session cookie travels by itself (same origin),
 // and every write (POST, PUT, PATCH, DELETE) carries the session's CSRF token as X-CSRF-Token
 // (the `csrf_token` of POST/GET /api/session, kept here by `setCsrfToken`).
 import createClient, { type Middleware } from "openapi-fetch";
-import type { components, paths } from "./schema";
+import type { components, paths } from "../model/generated/openapi";
 
 export type Schemas = components["schemas"];
 

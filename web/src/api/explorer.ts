@@ -2,54 +2,16 @@
 // design, for a finished attempt (a guest's token or the session) or a class design (the teacher's session).
 import { http, toError } from "./client";
 import type { AttemptInfo } from "./index";
-import type { components } from "./schema";
+import type { components } from "../model/generated/openapi";
 
 /** The design a teacher types (the SPEC §2.1 input document as the server reads it). */
 export type DesignBody = components["schemas"]["InputDocument"];
 
-export interface ExitInfo {
-  t_s: number;
-  sample_index: number;
-  stage: number;
-  phase: string;
-  phase_label: string;
-  reason: string;
-  margin_mm: number | null;
-}
-
-export interface ExplorerRow {
-  rank: number;
-  count: number;
-  layout: Record<string, string>;
-  mass_instruments_kg: number;
-  frame_com_F_mm: [number, number, number];
-  status: "completed" | "fell" | "unreachable";
-  s_bar: number | null;
-  stability_points: number;
-  first_exit: ExitInfo | null;
-  layouts_better?: number;
-}
-
-export interface SweepPoint {
-  value: number;
-  status: string;
-  s_bar?: number | null;
-  stability_points?: number;
-  first_exit?: ExitInfo | null;
-  min_margin_mm?: number | null;
-  errors?: { field: string; message: string; message_en: string }[];
-}
-
-export interface ExplorerView {
-  design: Record<string, unknown>;
-  layouts: number;
-  distinct: number;
-  counts: { completed: number; fell: number; unreachable: number };
-  own: ExplorerRow | null;
-  best: ExplorerRow[];
-  distribution: { edges: number[]; counts: number[] } | null;
-  sweeps: Record<string, SweepPoint[]>;
-}
+type Schemas = components["schemas"];
+/** One distinct layout of the ranking (OpenAPI's `ExplorerRow`). */
+export type ExplorerRow = Schemas["ExplorerRow"];
+/** The explorer view (OpenAPI's `ExplorerView`, from service/schemas.py). */
+export type ExplorerView = Schemas["ExplorerView"];
 
 /** GET /api/attempts/{id}/explorer (409 until the attempt is finished). */
 export async function attemptExplorer(a: AttemptInfo): Promise<ExplorerView> {
@@ -58,7 +20,7 @@ export async function attemptExplorer(a: AttemptInfo): Promise<ExplorerView> {
     headers: a.token ? { "X-Attempt-Token": a.token } : {},
   });
   if (!response.ok || !data) throw toError(response.status, error);
-  return data as unknown as ExplorerView;
+  return data;
 }
 
 /** POST /api/classes/{code}/explorer: a teacher's view of a design of the class. */
@@ -68,5 +30,5 @@ export async function classExplorer(code: string, doc: DesignBody): Promise<Expl
     body: doc,
   });
   if (!response.ok || !data) throw toError(response.status, error);
-  return data as unknown as ExplorerView;
+  return data;
 }

@@ -3,7 +3,8 @@
 import { ApiError, http, toError, unwrap, type Schemas } from "./client";
 import { ACCEPT_COLUMNS, readBody } from "./columns";
 import { ticketDone, ticketHeaders } from "./queue";
-import type { InputDocument } from "../model/document";
+import { completeDocument, type InputBody, type InputDocument } from "../model/document";
+import type { paths } from "../model/generated/openapi";
 import type { ResultDoc } from "../model/result";
 import type { FieldError } from "../model/validate";
 
@@ -125,18 +126,28 @@ export async function shareDesign(doc: InputDocument): Promise<{ code: string }>
 
 export async function loadDesign(code: string): Promise<{ code: string; design: InputDocument }> {
   const d = await unwrap(http.GET("/api/designs/{code}", { params: { path: { code } } }));
-  return { code: d.code, design: d.document as unknown as InputDocument };
+  return { code: d.code, design: completeDocument(d.document) };
 }
 
-/** POST /api/replays: the physics check (issue 11) — the planned gait replayed in MuJoCo. */
+/** The 200 body of POST /api/replays. */
+type ReplayResponse = paths["/api/replays"]["post"]["responses"][200]["content"]["application/json"];
+
+/**
+ * POST /api/replays: the physics check (issue 11) — the planned gait replayed in MuJoCo. Read as
+ * text and parsed here: openapi-fetch's `data` type widens the schema's tuples ([x, y, z], four
+ * legs) to plain arrays.
+ */
 export async function replayDesign(
-  input: InputDocument,
+  input: InputBody,
   options: Record<string, number>,
-): Promise<{ status: string; replay: Record<string, unknown> | null } | { errors: FieldError[] }> {
-  const { data, error, response } = await http.POST("/api/replays", { body: { input, options } });
+): Promise<ReplayResponse | { errors: FieldError[] }> {
+  const { data, error, response } = await http.POST("/api/replays", {
+    body: { input, options },
+    parseAs: "text",
+  });
   if (response.status === 422 && error && "errors" in (error as object)) {
     return { errors: (error as { errors: FieldError[] }).errors };
   }
   if (!response.ok || !data) throw toError(response.status, error);
-  return data;
+  return JSON.parse(data) as ReplayResponse;
 }

@@ -1,22 +1,17 @@
-// Fails when src/api/schema.d.ts is stale relative to openapi.json (run `npm run gen:api`).
+// Fails when src/model/generated/openapi.d.ts is stale relative to openapi.json (run `npm run gen:api`).
 import { readFileSync } from "node:fs";
 import { fileURLToPath } from "node:url";
-import openapiTS, { astToString } from "openapi-typescript";
 import { describe, expect, it } from "vitest";
+// @ts-expect-error: a plain ES module script without type declarations
+import { generate } from "../../scripts/gen-api.mjs";
 
 const here = (p: string) => fileURLToPath(new URL(p, import.meta.url));
-const norm = (s: string) =>
-  s
-    .replace(/\r\n/g, "\n")
-    .replace(/^\/\*\*[\s\S]*?\*\/\s*/, "")
-    .trim();
 
 describe("generated API types", () => {
-  it("schema.d.ts matches openapi.json", async () => {
+  it("model/generated/openapi.d.ts matches openapi.json", async () => {
     const spec = JSON.parse(readFileSync(here("../../openapi.json"), "utf8"));
-    const fresh = astToString(await openapiTS(spec));
-    const committed = readFileSync(here("./schema.d.ts"), "utf8");
-    expect(norm(committed)).toBe(norm(fresh));
+    const committed = readFileSync(here("../model/generated/openapi.d.ts"), "utf8").replace(/\r\n/g, "\n");
+    expect(committed).toBe(await generate(spec));
   }, 30000);
 
   it("covers the endpoints the front end calls", () => {

@@ -8,168 +8,37 @@
  * key says `_F`. Leg arrays have length 4 in leg order 1 FL, 2 BL, 3 FR, 4 BR (leg i at index i-1).
  */
 
-/** A vector `[x, y, z]` [mm] (or [N], [mm/s²]). */
-export type Vec3 = [number, number, number];
-
+import type { components } from "./generated/openapi";
 import { PHASE_LABELS } from "./generated/catalog";
+
+type Schemas = components["schemas"];
+
+/** The SPEC §6 result document (OpenAPI's `ResultDocument`, made from src/quadlab/engine/result.py). */
+export type ResultDoc = Schemas["ResultDocument"];
+/** `summary` of SPEC §6.2. */
+export type Summary = ResultDoc["summary"];
+/** One element of `summary.stages` (SPEC §6.2). */
+export type StageSummary = Summary["stages"][number];
+/** `summary.first_exit` (SPEC §6.2). */
+export type FirstExit = NonNullable<Summary["first_exit"]>;
+/** `summary.unreachable` (SPEC §6.2). */
+export type Unreachable = NonNullable<Summary["unreachable"]>;
+/** `timeseries` of SPEC §6.3 (one entry per kept sample); the evaluation keys are absent for `unreachable` runs. */
+export type Timeseries = ResultDoc["timeseries"];
+/** The SPEC §2.1 input document as echoed in `result.input` (normalised: every key present). */
+export type DesignInput = ResultDoc["input"];
+/** `legs.section` of SPEC §2.5 as echoed in `result.input` [mm]. */
+export type Section = DesignInput["legs"]["section"];
+export type RunStatus = ResultDoc["status"];
+/** The MuJoCo physics replay section (`replay` of quadlab.replay's document). */
+export type ReplaySection = Schemas["Result_replay"];
+
+/** A vector `[x, y, z]` [mm] (or [N], [mm/s²]). */
+export type Vec3 = Schemas["Result_vec3"];
 
 /** Phase labels of SPEC §6.3, in schedule order (SPEC §3.4); INIT is the initial pose. */
 export { PHASE_LABELS };
 export type PhaseLabel = (typeof PHASE_LABELS)[number];
-
-export type RunStatus = "completed" | "fell" | "unreachable";
-
-/** `legs.section` of SPEC §2.5 as echoed in `result.input` [mm]. */
-export type Section =
-  | { type: "rect_solid"; a_mm: number; b_mm: number }
-  | { type: "rect_hollow"; a1_mm: number; b1_mm: number; a2_mm: number; b2_mm: number }
-  | { type: "circ_solid"; D_mm: number }
-  | { type: "circ_hollow"; D1_mm: number; D2_mm: number };
-
-/** The SPEC §2.1 input document as echoed in `result.input` (normalised: every key present). */
-export interface DesignInput {
-  frame: { material: string; length_mm: number; width_mm: number };
-  legs: { material: string; section: Section; L1_mm: number; L2_mm: number };
-  slope_deg: number;
-  layout: Record<string, string>;
-  swing_trajectory?: string;
-  gravity?: { environment: string; g_mps2?: number | null };
-  gait?: Record<string, number | null>;
-  dt_s?: number;
-  s_ref?: number;
-  timeseries_stride?: number;
-}
-
-/** One element of `summary.stages` (SPEC §6.2). */
-export interface StageSummary {
-  index: number;
-  name: string;
-  swing_leg: number;
-  support_legs: number[];
-  t_support_start_s: number;
-  t_swing_start_s: number;
-  t_end_s: number;
-  body_start_mm: Vec3;
-  body_target_mm: Vec3;
-  body_target_segment_mm?: [number, number];
-  s_max_mm: number;
-  step_length_mm: number;
-  swing_foot_start_mm: Vec3;
-  swing_foot_end_mm: Vec3;
-  incircle_radius_mm: number;
-  mean_margin_support_mm: number | null;
-  mean_margin_swing_mm: number | null;
-  min_margin_support_mm?: number | null;
-  min_margin_swing_mm?: number | null;
-  peak_abs_joint_torque_Nm?: number[][] | null;
-}
-
-/** `summary.first_exit` (SPEC §6.2). */
-export interface FirstExit {
-  t_s: number;
-  sample_index: number;
-  stage: number;
-  phase: string;
-  phase_label: string;
-  reason: "zmp_outside" | "lift_off";
-  margin_mm: number | null;
-  zmp_mm: Vec3 | null;
-}
-
-/** `summary.unreachable` (SPEC §6.2). */
-export interface Unreachable {
-  t_s: number;
-  sample_index: number;
-  stage: number;
-  phase: string;
-  phase_label: string;
-  leg: number;
-  reason: "too_far" | "too_near" | "feet_crossed";
-  hip_foot_distance_mm: number;
-}
-
-/** `summary` of SPEC §6.2. */
-export interface Summary {
-  gravity_mps2: number;
-  masses_kg: {
-    frame_plate: number;
-    instruments: number;
-    frame_loaded: number;
-    thigh: number;
-    shank: number;
-    total: number;
-  };
-  leg_section_area_mm2: number;
-  frame_com_F_mm: Vec3;
-  friction_ratio_k_f: number;
-  k_T: number;
-  k_h: number;
-  initial: {
-    body_center_mm: Vec3;
-    pitch_deg: number;
-    foot_mm: Vec3[];
-    knee_mm: Vec3[];
-    hip_mm: Vec3[];
-    alpha_deg: number[];
-    beta_deg: number[];
-    com_mm: Vec3;
-  };
-  stages: StageSummary[];
-  s_bar: number | null;
-  fell: boolean;
-  first_exit: FirstExit | null;
-  unreachable: Unreachable | null;
-  peak_abs_joint_torque_Nm: number[][] | null;
-  score: { stability_points: number; s_ref: number; dt_s: number; stability_points_rounded: number };
-}
-
-/** `timeseries` of SPEC §6.3 (one entry per kept sample); the evaluation keys are absent for `unreachable` runs. */
-export interface Timeseries {
-  sample_index: number[];
-  t_s: number[];
-  stage: number[];
-  phase: string[];
-  phase_label: string[];
-  swing_leg: number[];
-  body_center_mm: Vec3[];
-  pitch_deg: number[];
-  hip_mm: Vec3[][];
-  knee_mm: Vec3[][];
-  foot_mm: Vec3[][];
-  alpha_deg: number[][];
-  beta_deg: number[][];
-  com_mm: Vec3[];
-  com_acc_mm_s2?: Vec3[];
-  zmp_mm?: (Vec3 | null)[];
-  margin_mm?: (number | null)[];
-  joint_torque_Nm?: [number, number][][];
-  contact_force_B_N?: Vec3[][];
-  contact_force_F_N?: Vec3[][];
-  // the knowledge-point series (docs/model.md §9; completed and fell runs only)
-  body_velocity_mm_s?: Vec3[];
-  body_acc_mm_s2?: Vec3[];
-  body_velocity_blend_mm_s?: Vec3[];
-  body_acc_blend_mm_s2?: Vec3[];
-  com_velocity_mm_s?: Vec3[];
-  hip_foot_F_mm?: Vec3[][];
-  /** [sample][leg][row x, z][column α, β], mm/rad */
-  leg_jacobian_F_mm?: [[number, number], [number, number]][][];
-  swing_kinetic_energy_J?: (number | null)[];
-  swing_power_joint_W?: (number | null)[];
-  swing_power_gravity_W?: (number | null)[];
-  swing_work_joint_J?: (number | null)[];
-  swing_work_gravity_J?: (number | null)[];
-}
-
-/** The SPEC §6 result document. */
-export interface ResultDoc {
-  schema_version: string;
-  status: RunStatus;
-  input: DesignInput;
-  summary: Summary;
-  timeseries: Timeseries;
-  extensions: { summary: Record<string, unknown>; timeseries: Record<string, unknown[]> };
-}
 
 /** Largest |value| of a (nested) numeric array, ignoring nulls (NaN if none). */
 export function peakAbs(values: unknown): number {

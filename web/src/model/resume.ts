@@ -1,7 +1,7 @@
 // Rebuilding the experiment from the server's attempt state (GET /api/attempts/{id}) after a
 // reload, Back, a reopened tab or another computer; and the guest's attempt tokens kept in the
 // browser's storage. Pure functions over plain data.
-import { cloneDocument, defaultDocument, type InputDocument } from "./document";
+import { completeDocument, type InputBody, type InputDocument } from "./document";
 import { STEPS } from "./generated/steps";
 import { canOpen, STEP_IDS, type StepId, type StepState } from "./steps";
 
@@ -29,22 +29,19 @@ export function resumeDocument(
   done: StepId[],
   draft?: InputDocument | null,
 ): InputDocument {
-  const doc = defaultDocument() as unknown as Record<string, unknown>;
-  const src = (server ?? {}) as Record<string, unknown>;
+  const src = server ?? {};
+  const picked: Record<string, unknown> = {};
   for (const [step, keys] of Object.entries(STEP_KEYS) as [StepId, (keyof InputDocument)[]][]) {
     for (const k of keys) {
       const fromDraft = !done.includes(step) && draft && draft[k] !== undefined;
       const v = fromDraft ? draft![k] : src[k];
-      if (v !== undefined && v !== null) doc[k] = JSON.parse(JSON.stringify(v));
-      else if (k === "gait" || k === "frame" || k === "legs")
-        doc[k] = (defaultDocument() as unknown as Record<string, unknown>)[k];
+      if (v !== undefined && v !== null) picked[k] = v;
     }
   }
-  // gait keys the server left out keep their defaults
-  const d = doc as unknown as InputDocument;
-  d.gait = { ...defaultDocument().gait, ...d.gait };
+  // what neither has keeps the defaults (gait keys the server left out included)
+  const d = completeDocument(picked as Partial<InputBody>);
   d.timeseries_stride = 1;
-  return cloneDocument(d);
+  return d;
 }
 
 /**

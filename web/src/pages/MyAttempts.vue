@@ -25,7 +25,7 @@ async function load() {
           API.getAttempt({ id, token: loadAttemptToken(localStorage, id) }).catch(() => null),
         ),
       );
-      rows.value = found.filter((a): a is API.AttemptState => a !== null) as unknown as Acc.AttemptSummary[];
+      rows.value = found.filter((a): a is API.AttemptState => a !== null);
     }
   } catch (e) {
     errs.set(e);

@@ -21,7 +21,8 @@ import { dirToView, toView } from "./frame";
 import { GhostRobot, type GhostSeries } from "./ghost";
 import { domLabel } from "./labels";
 import { type Annotations, RobotRig, type RigOptions } from "./rig";
-import type { DesignInput, ResultDoc } from "../model/result";
+import type { InputBody } from "../model/document";
+import type { ResultDoc } from "../model/result";
 
 export interface RobotSceneOptions {
   /** The canvas the WebGL renderer draws into. */
@@ -29,7 +30,7 @@ export interface RobotSceneOptions {
   /** An element laid over the canvas (same box) that receives the CSS2D labels. */
   labelHost: HTMLElement;
   /** The design; defaults to `result.input`. */
-  design?: DesignInput;
+  design?: InputBody;
   /** Displayed instrument names by key. */
   instrumentNames?: Record<string, string>;
   /** Initial visibility of annotations. */

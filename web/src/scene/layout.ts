@@ -11,7 +11,8 @@ import {
   INSTRUMENTS,
   type InstrumentKey,
 } from "../model/generated/catalog";
-import type { DesignInput, Section, Vec3 } from "../model/result";
+import type { InputBody } from "../model/document";
+import type { Section, Vec3 } from "../model/result";
 
 /** Frame plate thickness d [mm] (SPEC §2.4, fixed; the engine's catalogue). */
 export const PLATE_THICKNESS_MM = FRAME_THICKNESS_MM;
@@ -80,7 +81,7 @@ export interface PlacedInstrument {
 }
 
 /** The instruments of `design.layout` with their cell centres, sorted by cell. */
-export function placedInstruments(design: DesignInput): PlacedInstrument[] {
+export function placedInstruments(design: InputBody): PlacedInstrument[] {
   const { length_mm: l, width_mm: w } = design.frame;
   return Object.entries(design.layout)
     .map(([cell, key]) => ({ cell: Number(cell), key, centerF: cellCenterF(Number(cell), l, w) }))

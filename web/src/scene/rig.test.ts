@@ -21,7 +21,7 @@ import { supportLegs } from "../model/polygon";
 import { linkGeometry } from "./geometry";
 import { domLabel } from "./labels";
 import { RobotRig } from "./rig";
-import type { ResultDoc, Vec3 } from "../model/result";
+import { PHASE_LABELS, type PhaseLabel, type ResultDoc, type Vec3 } from "../model/result";
 
 const doc2 = example2 as unknown as ResultDoc;
 const doc1 = example1 as unknown as ResultDoc;
@@ -45,7 +45,7 @@ function world(obj: Object3D, local: Vector3): Vector3 {
 }
 
 /** The series index of the first sample whose phase label is `label`. */
-function firstIndexOf(doc: ResultDoc, label: string): number {
+function firstIndexOf(doc: ResultDoc, label: PhaseLabel): number {
   return doc.timeseries.phase_label.indexOf(label);
 }
 
@@ -63,7 +63,7 @@ describe("RobotRig on Example 2 (SPEC §7.2)", () => {
   });
 
   it("links run from the engine hip to its knee and from the knee to its foot at every phase", () => {
-    for (const label of ["INIT", "SU1", "BL", "SU2", "BR", "SU3", "FL", "SU4", "FR"]) {
+    for (const label of PHASE_LABELS) {
       const i = firstIndexOf(doc2, label) + (label === "INIT" ? 0 : 3);
       rig.setPose(i);
       for (let leg = 1; leg <= 4; leg++) {

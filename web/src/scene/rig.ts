@@ -27,7 +27,8 @@ import type { CSS2DObject } from "three/examples/jsm/renderers/CSS2DRenderer.js"
 
 import { COLORS, LEG_COLORS } from "../model/palette";
 import { supportLegs } from "../model/polygon";
-import type { DesignInput, ResultDoc, Vec3 } from "../model/result";
+import type { InputBody } from "../model/document";
+import type { ResultDoc, Vec3 } from "../model/result";
 import { dirToView, pitchToViewQuaternion, toView, VIEW_SCALE } from "./frame";
 import { axesObject, dynamicLine, linkGeometry, positionsGeometry, sectionWidth } from "./geometry";
 import { instrumentLabelHtml, type LabelFactory, RigLabels } from "./labels";
@@ -59,7 +60,7 @@ export interface Annotations {
 
 export interface RigOptions {
   /** The design (SPEC §2.1); defaults to `result.input`. */
-  design?: DesignInput;
+  design?: InputBody;
   /** Label factory; omit for no labels (e.g. in a headless test without DOM). */
   label?: LabelFactory;
   /** Displayed instrument names by key (e.g. translated); defaults to the key. */
@@ -107,7 +108,7 @@ export class RobotRig {
   index = -1;
 
   private readonly doc: ResultDoc;
-  private readonly design: DesignInput;
+  private readonly design: InputBody;
   private readonly tanTheta: number;
   private readonly normal: Vector3;
   private readonly legs: LegParts[] = [];

@@ -160,7 +160,7 @@ export function stepInputs(step: StepId): Record<string, unknown> {
   if (step === "intro") return { student_name: state.student.name, student_number: state.student.number };
   // the keys of the server's step table (s_ref and rel_tol are the class's or SPEC's, never the
   // student's); `g_mps2` only for a custom environment, as in the simulated document
-  const doc = requestDocument(state.doc, 1) as unknown as Record<string, unknown>;
+  const doc = requestDocument(state.doc, 1);
   return Object.fromEntries((STEP_KEYS[step] ?? []).map((k) => [k, doc[k]]));
 }
 

@@ -47,7 +47,7 @@ onMounted(async () => {
 async function openRun(runId: number) {
   loadingRun.value = runId;
   try {
-    const doc = (await Acc.runResult(id.value, runId, PLOT_STRIDE)) as unknown as ResultDoc;
+    const doc = await Acc.runResult(id.value, runId, PLOT_STRIDE);
     replay.value = { runId, result: doc };
   } catch (e) {
     errs.set(e);

@@ -139,7 +139,7 @@ onBeforeUnmount(() => charts.splice(0).forEach((c) => c.dispose()));
         }}
       </p>
       <p v-if="own && own.status === 'completed'" class="own" data-testid="explorer-own" :data-rank="own.rank">
-        {{ t("own", { rank: own.rank, distinct: data.distinct, s: fmt(own.s_bar), better: own.layouts_better ?? 0 }) }}
+        {{ t("own", { rank: own.rank, distinct: data.distinct, s: fmt(own.s_bar), better: own.layouts_better }) }}
       </p>
       <p v-else-if="own && own.first_exit" class="own" data-testid="explorer-own" :data-rank="own.rank">
         {{

@@ -21,7 +21,7 @@ const carried = computed(() => {
   const k = leg.value - 1;
   // the engine's ᶠOQᵢ and ᴴPᵢ (summary.hip_offsets_F_mm, hip_foot_F_mm); a document without them
   // (an older run) gets them from the same SPEC §3.3 offsets and §4.10 vector, from its points
-  const offsets = (props.result.summary as unknown as { hip_offsets_F_mm?: Vec3[] }).hip_offsets_F_mm;
+  const offsets = props.result.summary.hip_offsets_F_mm as Vec3[] | undefined;
   const oq = offsets?.[k] ?? hipOffsetF(leg.value, inp.value.length_mm, inp.value.width_mm);
   const TBF = bTf(x.O, x.pitchDeg);
   const TFH = fTh(oq);

@@ -39,7 +39,7 @@ export function sampleCount(r: ResultDoc): number {
 /** The series `key` of `timeseries` (or of `extensions.timeseries`), or null if the run has none. */
 export function series<T = unknown>(r: ResultDoc, key: string): T[] | null {
   const s =
-    (r.timeseries as unknown as Record<string, unknown[]>)[key] ??
+    (r.timeseries as Record<string, unknown[] | undefined>)[key] ??
     (r.extensions?.timeseries as Record<string, unknown[]> | undefined)?.[key];
   return Array.isArray(s) && s.length > 0 ? (s as T[]) : null;
 }

@@ -1,5 +1,4 @@
 <script setup lang="ts">
-import type { InputDocument } from "../../model/document";
 /**
  * The physics check (物理校核, issue 11): after the walk, the planned gait replayed in MuJoCo by
  * the service (`POST /api/replays`), with a what-if slider for μ. It reports walks / slides / tips
@@ -13,24 +12,12 @@ import { useI18n } from "vue-i18n";
 import { replayDesign } from "../../api";
 import { echarts, type ECharts } from "../../charts/echarts";
 import { formatNumber } from "../../model/units";
-import type { GhostSeries } from "../../scene/ghost";
-import type { DesignInput } from "../../model/result";
+import { defaultDocument, type InputBody } from "../../model/document";
+import type { ReplaySection } from "../../model/result";
 
-export interface ReplaySection {
-  summary: {
-    verdict: "walks" | "slides" | "tips";
-    verdict_t_s: number | null;
-    mu: number;
-    max_tilt_deg: number;
-    max_body_error_mm: number;
-    final_downslope_drift_mm: number;
-    slip_max_mm: number[];
-    explanation: { zh: string; en: string };
-  };
-  timeseries: GhostSeries & { slip_mm: (number | null)[][]; tilt_deg: number[] };
-}
+export type { ReplaySection };
 
-const props = defineProps<{ design: DesignInput; time: number }>();
+const props = defineProps<{ design: InputBody; time: number }>();
 const emit = defineEmits<{ (e: "replay", r: ReplaySection | null): void; (e: "seek", t: number): void }>();
 const { locale } = useI18n();
 
@@ -90,8 +77,8 @@ const when = computed(() => {
 
 /** Expected duration of a replay [s]: about 20 ms of computing per second of gait, here. */
 function expectedSeconds(): number {
-  const g = props.design.gait ?? {};
-  const T = 4 * (Number(g.T_su_s ?? 10) + Number(g.T_sw_s ?? 10));
+  const g = props.design.gait ?? defaultDocument().gait;
+  const T = 4 * (g.T_su_s + g.T_sw_s);
   return 0.5 + 0.025 * T;
 }
 
@@ -106,14 +93,14 @@ async function run() {
   }, 100);
   try {
     const asked = mu.value;
-    // the run's echoed input (SPEC §6.1 `input`) is a complete input document, typed as the result's
-    const out = await replayDesign(props.design as unknown as InputDocument, { mu: asked, out_dt_s: 0.1 });
+    // the run's echoed input (SPEC §6.1 `input`) is a complete input document
+    const out = await replayDesign(props.design, { mu: asked, out_dt_s: 0.1 });
     if (asked !== mu.value) pending = true;
     if ("errors" in out) {
       error.value = out.errors.map((e) => (en.value ? e.message_en : e.message)).join("; ");
       replay.value = null;
     } else {
-      replay.value = out.replay as unknown as ReplaySection | null;
+      replay.value = out.replay;
     }
     progress.value = 1;
   } catch (err) {

@@ -13,7 +13,8 @@ import { useI18n } from "vue-i18n";
 
 import type { Annotations } from "../../scene/rig";
 import { RobotScene } from "../../scene/RobotScene";
-import type { DesignInput, ResultDoc } from "../../model/result";
+import type { InputBody } from "../../model/document";
+import type { ResultDoc } from "../../model/result";
 import { formatNumber } from "../../model/units";
 import PhysicsCheck, { type ReplaySection } from "./PhysicsCheck.vue";
 import PlanTable from "./PlanTable.vue";
@@ -24,7 +25,7 @@ import WalkPlots from "./WalkPlots.vue";
 const props = withDefaults(
   defineProps<{
     result: ResultDoc;
-    design?: DesignInput;
+    design?: InputBody;
     mode?: "walk" | "pose";
     highlightTime?: number;
     physicsCheck?: boolean;
