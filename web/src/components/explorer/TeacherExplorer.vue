@@ -4,20 +4,23 @@
 import { ref } from "vue";
 import { useI18n } from "vue-i18n";
 import { classExplorer, type DesignBody, type ExplorerView as View } from "../../api/explorer";
+import { defaultDocument } from "../../model/document";
 import ExplorerView from "./ExplorerView.vue";
 import { messages } from "./messages";
 
 const props = defineProps<{ code: string }>();
 const { t, locale } = useI18n({ useScope: "local", messages, inheritLocale: true });
 
-// SPEC §7.2's design as the starting point
+// SPEC §7.2's design as the starting point: the SPEC §2 defaults with its centre-column layout
+// (the gait, Δt and s_ref are the class's)
+const { frame, legs, slope_deg, swing_trajectory, gravity } = defaultDocument();
 const SPEC72 = {
-  frame: { material: "aluminium_alloy", length_mm: 900, width_mm: 600 },
-  legs: { material: "titanium_alloy", section: { type: "rect_solid", a_mm: 30, b_mm: 40 }, L1_mm: 380, L2_mm: 420 },
-  slope_deg: 10,
+  frame,
+  legs,
+  slope_deg,
   layout: { "2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel" },
-  swing_trajectory: "rectangle",
-  gravity: { environment: "moon" },
+  swing_trajectory,
+  gravity,
 };
 const text = ref(JSON.stringify(SPEC72, null, 1));
 const view = ref<View | null>(null);
