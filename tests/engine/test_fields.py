@@ -6,7 +6,7 @@ import math
 import jsonschema
 import pytest
 
-from quadlab.engine.fields import BY_PATH, DERIVED, FIELDS, REQUIRED, input_json_schema
+from quadlab.engine.fields import BY_PATH, DERIVED, FIELDS, RELATIVE, REQUIRED, input_json_schema, relative_span
 from quadlab.engine.inputs import InputDocument, example_input, validate
 
 # SPEC §2.4–§2.11, copied by hand from the SPEC's tables: path -> (lo, hi, lo_open, hi_open, default)
@@ -129,3 +129,75 @@ def test_json_schema_accepts_the_spec_examples_and_refuses_what_the_validator_re
     assert schema["properties"]["frame"]["properties"]["length_mm"]["maximum"] == 1200
     assert math.isclose(schema["properties"]["gait"]["properties"]["a1"]["exclusiveMaximum"], 1.0)
     assert schema["required"] == ["frame", "legs", "layout"]
+
+
+# ---------------------------------------------------------------------------------------------
+# Ranges relative to other fields (SPEC §2.11): data in the table, checked by the validator
+# ---------------------------------------------------------------------------------------------
+
+def test_relative_ranges_give_the_spec_boundaries_by_hand():
+    # SPEC §2.11 with the default legs L1 = 380, L2 = 420 mm (hand calculation):
+    # H ∈ [0.25·800, 0.90·800] = [200, 720] mm, h_max ∈ (0, 420/2] = (0, 210] mm, T = 4·(10 + 10) = 80 s
+    H, h_max, T_s = BY_PATH["gait.H_mm"].relative, BY_PATH["gait.h_max_mm"].relative, BY_PATH["gait.T_s"].relative
+    assert H.bounds((380.0, 420.0)) == (200.0, 720.0) and (H.lo_open, H.hi_open) == (False, False)
+    assert h_max.bounds((420.0,)) == (0.0, 210.0) and (h_max.lo_open, h_max.hi_open) == (True, False)
+    assert T_s.bounds((10.0, 10.0)) == (80.0, 80.0)
+    assert [f.path for f in RELATIVE] == ["gait.T_s", "gait.H_mm", "gait.h_max_mm"]
+    assert all(f.lo is None and f.hi is None for f in RELATIVE)
+    # the widest ranges over SPEC §2.6's legs (L1 ∈ [320, 420], L2 ∈ [360, 480]) and §2.11's T_su, T_sw ∈ [1, 60]
+    assert relative_span(BY_PATH["gait.H_mm"]) == (170.0, 810.0)  # 0.25·680, 0.90·900
+    assert relative_span(BY_PATH["gait.h_max_mm"]) == (0.0, 240.0)  # 0, 480/2
+    assert relative_span(BY_PATH["gait.T_s"]) == (8.0, 480.0)  # 4·2, 4·120
+
+
+@pytest.mark.parametrize("path, value, message_en, message", [
+    ("gait.H_mm", 199, "body height H = 199 mm is outside the allowed range 0.25 (L1+L2) – 0.90 (L1+L2) = "
+     "200 – 720 mm.", "期望机身高度 H = 199 mm：超出允许范围 0.25 (L1+L2) – 0.90 (L1+L2) = 200 – 720 mm。"),
+    ("gait.H_mm", 721, "body height H = 721 mm is outside the allowed range 0.25 (L1+L2) – 0.90 (L1+L2) = "
+     "200 – 720 mm.", "期望机身高度 H = 721 mm：超出允许范围 0.25 (L1+L2) – 0.90 (L1+L2) = 200 – 720 mm。"),
+    ("gait.h_max_mm", 0, "foot lift height h_max = 0 mm is outside the allowed range (0, L2/2] = (0, 210] mm.",
+     "抬腿高度 h_max = 0 mm：超出允许范围 (0, L2/2] = (0, 210] mm。"),
+    ("gait.h_max_mm", 210.000001, "foot lift height h_max = 210.000001 mm is outside the allowed range "
+     "(0, L2/2] = (0, 210] mm.", "抬腿高度 h_max = 210.000001 mm：超出允许范围 (0, L2/2] = (0, 210] mm。"),
+    ("gait.T_s", 81, "cycle duration T = 81 s is inconsistent with 4 (T_su + T_sw) = 80 s (allowed 80 s).",
+     "完整周期 T = 81 s：与 4 (T_su + T_sw) = 80 s 不一致（允许 80 s）。"),
+])
+def test_just_outside_a_relative_range_gives_the_messages_of_before(path, value, message_en, message):
+    doc = _doc_with(path, value)  # SPEC §7.2: L1 = 380, L2 = 420 mm, T_su = T_sw = 10 s
+    code = "E_TIMING" if path == "gait.T_s" else "E_RANGE"
+    assert validate(doc) == [{"code": code, "field": path, "message": message, "message_en": message_en}]
+
+
+@pytest.mark.parametrize("path, inside", [
+    ("gait.H_mm", (200, 720, 200 - 0.5e-9, 720 + 0.5e-9)),
+    ("gait.h_max_mm", (2e-9, 210, 210 + 0.5e-9)),
+    ("gait.T_s", (80, 80 + 0.5e-9, 80 - 0.5e-9)),
+])
+def test_relative_range_edges_follow_the_tolerance(path, inside):
+    for x in inside:
+        assert not isinstance(validate(_doc_with(path, x)), list), (path, x)
+    outside = {"gait.H_mm": (200 - 2e-9, 720 + 2e-9), "gait.h_max_mm": (0.5e-9, 210 + 2e-9),
+               "gait.T_s": (80 + 2e-9, 80 - 2e-9)}[path]
+    for x in outside:
+        assert [e["field"] for e in validate(_doc_with(path, x))] == [path], (path, x)
+
+
+def test_relative_bounds_text_states_the_data():
+    # the SPEC notation quoted by the messages (``bounds``) evaluates, with the leg and phase
+    # symbols put in, to the data's bounds (sympy reads "0.25 (L1+L2)" as a product)
+    from sympy.parsing.sympy_parser import implicit_multiplication, parse_expr, standard_transformations
+
+    values = {"L1": 380.0, "L2": 420.0, "T_su": 7.0, "T_sw": 13.0}
+    paths = {"L1": "legs.L1_mm", "L2": "legs.L2_mm", "T_su": "gait.T_su_s", "T_sw": "gait.T_sw_s"}
+    tr = (*standard_transformations, implicit_multiplication)
+    for f in RELATIVE:
+        rel, text = f.relative, f.bounds
+        if ", " in text:  # interval notation "(0, L2/2]"
+            lo_open, hi_open, parts = text[0] == "(", text[-1] == ")", text[1:-1].split(", ")
+        else:  # "lo – hi" (closed) or one point
+            lo_open, hi_open, parts = False, False, text.split(" – ") if " – " in text else [text, text]
+        got = [float(parse_expr(p, local_dict={k: v for k, v in values.items()}, transformations=tr)) for p in parts]
+        assert all(BY_PATH[paths[s]].en.endswith(" " + s) for s in values)  # the symbols are the fields' own
+        want = rel.bounds([values[next(s for s, p in paths.items() if p == q)] for q in rel.of])
+        assert got == pytest.approx(list(want), abs=1e-12), f.path
+        assert (lo_open, hi_open) == (rel.lo_open, rel.hi_open), f.path

@@ -27,8 +27,9 @@ from quadlab.engine.catalog import (
     TRAJECTORY_NAMES,
 )
 
-__all__ = ["Field", "FIELDS", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
-           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "input_json_schema"]
+__all__ = ["Field", "Relative", "FIELDS", "RELATIVE", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
+           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "relative_span",
+           "input_json_schema"]
 
 TOL = 1e-9  # SPEC §2.11 Decision (range boundaries): tolerance in input units.
 MAX_STRIDE = 2**53  # largest integer an IEEE double (a JSON number) holds exactly.
@@ -58,15 +59,42 @@ Kind = Literal["object", "number", "integer", "choice", "layout"]
 
 
 @dataclass(frozen=True)
+class Relative:
+    """A range proportional to other fields: ``[lo·Σ, hi·Σ]`` with Σ the sum of the fields ``of``.
+
+    ``lo``/``hi`` are dimensionless factors, ``lo_open``/``hi_open`` mark open ends (compared with
+    :data:`TOL` like a field's own range). SPEC §2.11: ``gait.H_mm`` is
+    ``Relative(("legs.L1_mm", "legs.L2_mm"), 0.25, 0.90)`` (0.25 (L1+L2) – 0.90 (L1+L2)),
+    ``gait.h_max_mm`` is ``Relative(("legs.L2_mm",), 0.0, 0.5, lo_open=True)`` ((0, L2/2]) and
+    ``gait.T_s`` is ``Relative(("gait.T_su_s", "gait.T_sw_s"), 4.0, 4.0)`` — one point, so a
+    consistency rule (4 (T_su + T_sw); ``E_TIMING`` when a given value differs).
+    """
+
+    of: tuple[str, ...]
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+
+    def bounds(self, values: tuple[float, ...] | list[float]) -> tuple[float, float]:
+        """(lo·Σ, hi·Σ) in the field's unit for the values of ``of`` (same order, their units)."""
+        total = sum(values)
+        return self.lo * total, self.hi * total
+
+
+@dataclass(frozen=True)
 class Field:
     """One input field.
 
     ``lo``/``hi`` (with ``lo_open``/``hi_open``) are the field's own range, compared with the
-    tolerance :data:`TOL`; ``bounds`` is the text of a range that depends on other fields (then
-    ``lo``/``hi`` are None and the rule is a cross-field one of SPEC §2.12). ``code`` is the error
-    code of a value outside the range or the choices. ``section`` names the section type a
-    ``legs.section.*`` parameter belongs to; ``inner_of`` the outer parameter an inner one must stay
-    below. ``ui_default`` is what an input screen starts with when SPEC gives no default.
+    tolerance :data:`TOL`. A range that depends on other fields is ``relative`` (a
+    :class:`Relative`: factors of the sum of other fields, checked by the cross-field rules of
+    SPEC §2.12 once those fields passed their own checks); then ``lo``/``hi`` are None and
+    ``bounds`` is its text in SPEC §2.11's notation, which the messages quote. ``bounds`` is also
+    the text of the layout's count rule ("3 – 5"). ``code`` is the error code of a value outside the
+    range or the choices. ``section`` names the section type a ``legs.section.*`` parameter belongs
+    to; ``inner_of`` the outer parameter an inner one must stay below. ``ui_default`` is what an
+    input screen starts with when SPEC gives no default.
     """
 
     path: str
@@ -81,6 +109,7 @@ class Field:
     lo_open: bool = False
     hi_open: bool = False
     bounds: str | None = None
+    relative: Relative | None = None
     choices: tuple[str, ...] = ()
     code: str = "E_RANGE"
     nullable: bool = False
@@ -180,11 +209,14 @@ FIELDS: tuple[Field, ...] = (
     Field("gait.T_sw_s", "number", "摆动相时长 T_sw", "swing-phase duration T_sw", "§2.11", unit="s",
           default=10.0, lo=1.0, hi=60.0, teacher=True),
     Field("gait.T_s", "number", "完整周期 T", "cycle duration T", "§2.11", unit="s", default=DERIVED,
-          bounds="4 (T_su + T_sw)", nullable=True, teacher=True),
+          relative=Relative(("gait.T_su_s", "gait.T_sw_s"), 4.0, 4.0), bounds="4 (T_su + T_sw)",
+          nullable=True, teacher=True),
     Field("gait.H_mm", "number", "期望机身高度 H", "body height H", "§2.11", unit="mm", default=DERIVED,
-          bounds="0.25 (L1+L2) – 0.90 (L1+L2)", nullable=True, teacher=True),
+          relative=Relative(("legs.L1_mm", "legs.L2_mm"), 0.25, 0.90), bounds="0.25 (L1+L2) – 0.90 (L1+L2)",
+          nullable=True, teacher=True),
     Field("gait.h_max_mm", "number", "抬腿高度 h_max", "foot lift height h_max", "§2.11", unit="mm",
-          default=DERIVED, bounds="(0, L2/2]", nullable=True, teacher=True),
+          default=DERIVED, relative=Relative(("legs.L2_mm",), 0.0, 0.5, lo_open=True), bounds="(0, L2/2]",
+          nullable=True, teacher=True),
     Field("gait.a1", "number", "抬腿阶段时间系数 a1", "lift-stage fraction a1", "§2.11", default=0.5,
           lo=0.0, hi=1.0, lo_open=True, hi_open=True, teacher=True),
     Field("gait.a2", "number", "落腿阶段时间系数 a2", "lowering-stage fraction a2", "§2.11", default=0.25,
@@ -201,6 +233,8 @@ FIELDS: tuple[Field, ...] = (
           lo=1.0, hi=float(MAX_STRIDE)),
 )
 BY_PATH = MappingProxyType({f.path: f for f in FIELDS})
+# the fields whose range is relative to other fields, in table order (cross-field rules, SPEC §2.12)
+RELATIVE: tuple[Field, ...] = tuple(f for f in FIELDS if f.relative is not None)
 # SPEC §2.5: section type -> its parameter fields in the order of §2.5
 SECTION_PARAMS = MappingProxyType({
     kind: tuple(f for f in FIELDS if f.section == kind) for kind in SECTION_TYPES
@@ -210,6 +244,19 @@ INNER_OUTER = MappingProxyType({
     kind: tuple((f.key, f.inner_of) for f in params if f.inner_of)
     for kind, params in SECTION_PARAMS.items() if any(f.inner_of for f in params)
 })
+
+
+def relative_span(f: Field) -> tuple[float, float]:
+    """The widest range a relative field can have over every valid value of the fields it follows.
+
+    ``(lo·Σ lo_i, hi·Σ hi_i)`` with the referenced fields' own ranges (factors are ≥ 0), e.g.
+    ``gait.H_mm`` over L1 ∈ [320, 420], L2 ∈ [360, 480]: (170, 810) mm; ``gait.T_s``: (8, 480) s.
+    """
+    rel = f.relative
+    if rel is None:
+        raise ValueError(f"{f.path} has no relative range")
+    refs = [BY_PATH[p] for p in rel.of]
+    return rel.bounds([r.lo for r in refs])[0], rel.bounds([r.hi for r in refs])[1]
 
 
 # ------------------------------------------------------------------------------------------------
@@ -224,6 +271,9 @@ def _annotate(f: Field, schema: dict[str, Any]) -> dict[str, Any]:
         out["x-unit"] = f.unit
     if f.bounds and f.lo is None:
         out["x-allowed"] = f.bounds
+    if f.relative is not None:
+        r = f.relative
+        out["x-relative"] = {"of": list(r.of), "lo": r.lo, "hi": r.hi, "loOpen": r.lo_open, "hiOpen": r.hi_open}
     if f.code != "E_RANGE" or f.kind == "number":
         out["x-error-code"] = f.code
     return out
@@ -293,7 +343,8 @@ def input_json_schema() -> dict[str, Any]:
 
     Bounds are the field's own range (``minimum``/``exclusiveMinimum`` …; SPEC compares them with
     a tolerance of 1e-9, ``x-tolerance``); ranges that depend on other fields are given as text in
-    ``x-allowed``. Each property carries its zh-CN label (``x-label-zh``), SPEC section (``x-spec``),
+    ``x-allowed`` and as data in ``x-relative`` (``{of, lo, hi, loOpen, hiOpen}``: factors of the
+    sum of the fields ``of``, :class:`Relative`). Each property carries its zh-CN label (``x-label-zh``), SPEC section (``x-spec``),
     unit (``x-unit``) and error code (``x-error-code``). Unknown keys are ignored (SPEC §2.1).
     """
     s = _object("", _children(""))

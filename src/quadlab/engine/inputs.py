@@ -57,9 +57,11 @@ from quadlab.engine.fields import (
     FIELDS,
     INNER_OUTER,
     MAX_STRIDE,
+    RELATIVE,
     REQUIRED,
     SECTION_PARAMS,
     TOL,
+    interval,
     number_text,
 )
 
@@ -683,27 +685,12 @@ def _check(doc: Any) -> tuple[list[dict], dict[str, Any]]:
             _check_custom_g(c, parent, v["gravity.environment"])
         else:
             c.number(parent, f.path)
-    L1, L2, traj = v["legs.L1_mm"], v["legs.L2_mm"], v["swing_trajectory"]
-    T_su, T_sw, T_s, H, h_max = (v[f"gait.{k}"] for k in ("T_su_s", "T_sw_s", "T_s", "H_mm", "h_max_mm"))
+    traj, T_su, T_sw = v["swing_trajectory"], v["gait.T_su_s"], v["gait.T_sw_s"]
     a1, a2, dt = v["gait.a1"], v["gait.a2"], v["dt_s"]
 
     # -- cross-field rules, only on fields that passed their own check (SPEC §2.12) -----------
-    if _ok(T_su, T_sw) and T_s is not _MISSING and _ok(T_s):
-        T = 4.0 * (T_su + T_sw)
-        if abs(T_s - T) > TOL:
-            hz, he = c._head("gait.T_s", T_s)
-            c.error("E_TIMING", "gait.T_s",
-                    f"{hz} s：与 4 (T_su + T_sw) = {_num(T)} s 不一致（允许 {_num(T)} s）。",
-                    f"{he} s is inconsistent with 4 (T_su + T_sw) = {_num(T)} s (allowed {_num(T)} s).")
-    if _ok(L1, L2) and H is not _MISSING and _ok(H):
-        lo, hi = 0.25 * (L1 + L2), 0.90 * (L1 + L2)
-        if not _in_range(H, lo, hi):
-            c.range_error("E_RANGE", "gait.H_mm", H, f"{BY_PATH['gait.H_mm'].bounds} = {_num(lo)} – {_num(hi)}", "mm")
-            v["gait.H_mm"] = _FAILED
-    if _ok(L2) and h_max is not _MISSING and _ok(h_max):
-        if not _in_range(h_max, 0.0, L2 / 2.0, lo_open=True):
-            c.range_error("E_RANGE", "gait.h_max_mm", h_max, f"{BY_PATH['gait.h_max_mm'].bounds} = (0, {_num(L2 / 2.0)}]", "mm")
-            v["gait.h_max_mm"] = _FAILED
+    for f in RELATIVE:  # T_s = 4 (T_su + T_sw), H and h_max from L1, L2 (SPEC §2.11)
+        _check_relative(c, f)
     if traj == "rectangle" and _ok(a1, a2) and not a1 + a2 < 1.0 - TOL:
         hz, he = c._head("gait.a2", a2)
         c.error("E_TIMING", "gait.a2",
@@ -723,6 +710,30 @@ def _check(doc: Any) -> tuple[list[dict], dict[str, Any]]:
                     f"allowed {BY_PATH['dt_s'].allowed} s with T_su/Δt and T_sw/Δt integers).")
     c.errors.sort(key=_sort_key)
     return c.errors, v
+
+
+def _check_relative(c: _Checker, f: Any) -> None:
+    """The range of ``f`` relative to other fields (:class:`~quadlab.engine.fields.Relative`).
+
+    Checked only when ``f`` was given and it and the fields it follows passed their own checks. A
+    one-point range (``gait.T_s``) is a consistency rule: ``E_TIMING`` beyond TOL; otherwise a value
+    outside is ``E_RANGE``, the message quoting the SPEC notation and the bounds for this design.
+    """
+    rel, x = f.relative, c.v[f.path]
+    refs = [c.v[p] for p in rel.of]
+    if x is _MISSING or not _ok(x, *refs):
+        return
+    lo, hi = rel.bounds(refs)
+    u = f" {f.unit}" if f.unit else ""
+    if rel.lo == rel.hi:
+        if abs(x - lo) > TOL:
+            hz, he = c._head(f.path, x)
+            c.error("E_TIMING", f.path, f"{hz}{u}：与 {f.bounds} = {_num(lo)}{u} 不一致（允许 {_num(lo)}{u}）。",
+                    f"{he}{u} is inconsistent with {f.bounds} = {_num(lo)}{u} (allowed {_num(lo)}{u}).")
+            c.v[f.path] = _FAILED
+    elif not _in_range(x, lo, hi, rel.lo_open, rel.hi_open):
+        c.range_error(f.code, f.path, x, f"{f.bounds} = {interval(lo, hi, rel.lo_open, rel.hi_open)}", f.unit)
+        c.v[f.path] = _FAILED
 
 
 def _check_custom_g(c: _Checker, gravity: Any, env: Any) -> None:
@@ -779,6 +790,7 @@ def _normalised(v: dict[str, Any]) -> dict[str, Any]:
     H = v["gait.H_mm"] if v["gait.H_mm"] is not _MISSING else L1  # SPEC §2.11 defaults: H = L1,
     h_max = v["gait.h_max_mm"] if v["gait.h_max_mm"] is not _MISSING else L2 / 4.0  # h_max = L2/4
     T_su, T_sw = v["gait.T_su_s"], v["gait.T_sw_s"]
+    T_s = BY_PATH["gait.T_s"].relative.bounds((T_su, T_sw))[0]  # SPEC §2.11: T = 4 (T_su + T_sw)
     return {
         "frame": {
             "material": v["frame.material"],
@@ -798,7 +810,7 @@ def _normalised(v: dict[str, Any]) -> dict[str, Any]:
         "gait": {
             "T_su_s": T_su,
             "T_sw_s": T_sw,
-            "T_s": 4.0 * (T_su + T_sw),
+            "T_s": T_s,
             "H_mm": float(H),
             "h_max_mm": float(h_max),
             "a1": v["gait.a1"],

@@ -11,6 +11,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from quadlab.assessment import steps as S
+from quadlab.engine.fields import BY_PATH
 from quadlab.engine.inputs import validate
 from quadlab.service import accounts
 from quadlab.service.accounts import aware, iso
@@ -27,7 +28,8 @@ MAX_ROSTER_ROWS = 2000
 
 # The extreme leg designs of SPEC §2.6: H and h_max depend on L1, L2, so a teacher's value is
 # accepted when it is valid for at least one student design (SPEC §2.11's ranges, by the engine).
-_LEG_EXTREMES = ((320.0, 360.0), (420.0, 480.0))
+_L1, _L2 = BY_PATH["legs.L1_mm"], BY_PATH["legs.L2_mm"]
+_LEG_EXTREMES = ((_L1.lo, _L2.lo), (_L1.hi, _L2.hi))  # (L1, L2) [mm]: both shortest, both longest
 
 
 def check_teacher_settings(settings: dict[str, Any]) -> None:
