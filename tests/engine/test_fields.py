@@ -6,7 +6,16 @@ import math
 import jsonschema
 import pytest
 
-from quadlab.engine.fields import BY_PATH, DERIVED, FIELDS, RELATIVE, REQUIRED, input_json_schema, relative_span
+from quadlab.engine.fields import (
+    BY_PATH,
+    DERIVED,
+    FIELDS,
+    RELATIVE,
+    REQUIRED,
+    default_document,
+    input_json_schema,
+    relative_span,
+)
 from quadlab.engine.inputs import InputDocument, example_input, validate
 
 # SPEC §2.4–§2.11, copied by hand from the SPEC's tables: path -> (lo, hi, lo_open, hi_open, default)
@@ -201,3 +210,24 @@ def test_relative_bounds_text_states_the_data():
         want = rel.bounds([values[next(s for s, p in paths.items() if p == q)] for q in rel.of])
         assert got == pytest.approx(list(want), abs=1e-12), f.path
         assert (lo_open, hi_open) == (rel.lo_open, rel.hi_open), f.path
+
+
+def test_default_document_is_spec_defaults_and_validates_once_instruments_are_placed():
+    # SPEC §2.1–§2.11 defaults typed by hand (materials and section type: the screens' choice)
+    assert default_document() == {
+        "frame": {"material": "aluminium_alloy", "length_mm": 900, "width_mm": 600},
+        "legs": {"material": "titanium_alloy", "section": {"type": "rect_solid", "a_mm": 30, "b_mm": 40},
+                 "L1_mm": 380, "L2_mm": 420},
+        "slope_deg": 10, "layout": {}, "swing_trajectory": "rectangle", "gravity": {"environment": "moon"},
+        "gait": {"T_su_s": 10, "T_sw_s": 10, "H_mm": None, "h_max_mm": None, "a1": 0.5, "a2": 0.25,
+                 "k_S": 0.4, "mu": 0.1},
+        "dt_s": 0.01, "s_ref": 1, "timeseries_stride": 1,
+    }
+    assert list(default_document()) == [f.key for f in FIELDS if f.parent == "" and f.path]  # §2.1 order
+    assert isinstance(validate(default_document()), list)  # no instruments yet: E_LAYOUT_COUNT
+    doc = default_document()
+    doc["layout"] = {"2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel"}
+    d = validate(doc)
+    # the derived values: H = L1 = 380 mm, h_max = L2/4 = 105 mm, T = 4 (10 + 10) = 80 s, lunar g
+    assert (d.input["gait"]["H_mm"], d.input["gait"]["h_max_mm"], d.input["gait"]["T_s"]) == (380, 105, 80)
+    assert d.input["gravity"]["g_mps2"] == 1.62

@@ -52,3 +52,20 @@ def test_openapi_publishes_the_input_document_with_fields_and_ranges():
     assert props["AttemptState"]["properties"]["design"]["$ref"] == ref
     assert props["DesignShared"]["properties"]["document"]["$ref"] == ref
     assert props["ReplayRequest"]["properties"]["input"]["$ref"] == ref
+
+
+def test_fields_module_carries_relative_ranges_and_the_default_document():
+    from quadlab.engine.fields import default_document
+
+    text = contract.fields_ts()
+    # the rows' `relative` data, as the engine states SPEC §2.11's ranges
+    assert ('"relative": {"of": ["legs.L1_mm", "legs.L2_mm"], "lo": 0.25, "hi": 0.9, "loOpen": false, '
+            '"hiOpen": false}') in text
+    assert '"relative": {"of": ["legs.L2_mm"], "lo": 0, "hi": 0.5, "loOpen": true, "hiOpen": false}' in text
+    assert '"relative": {"of": ["gait.T_su_s", "gait.T_sw_s"], "lo": 4, "hi": 4' in text
+    # DEFAULT_INPUT is the engine's default document, as a TypeScript literal
+    body = text.split("export const DEFAULT_INPUT = ", 1)[1].split(" as const;", 1)[0]
+    import json
+    import re
+
+    assert json.loads(re.sub(r",\n}", "\n}", body)) == default_document()

@@ -28,7 +28,7 @@ from quadlab.engine.catalog import (
 )
 
 __all__ = ["Field", "Relative", "FIELDS", "RELATIVE", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
-           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "relative_span",
+           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "relative_span", "default_document",
            "input_json_schema"]
 
 TOL = 1e-9  # SPEC §2.11 Decision (range boundaries): tolerance in input units.
@@ -257,6 +257,38 @@ def relative_span(f: Field) -> tuple[float, float]:
         raise ValueError(f"{f.path} has no relative range")
     refs = [BY_PATH[p] for p in rel.of]
     return rel.bounds([r.lo for r in refs])[0], rel.bounds([r.hi for r in refs])[1]
+
+
+def default_document() -> dict[str, Any]:
+    """The input document an input screen starts with (SPEC §2 defaults, ``ui_default`` where SPEC
+    has none), in the key order of §2.1; input units.
+
+    The layout is empty (the student places 3 – 5 instruments); ``legs.section`` is the default
+    type with its parameters' defaults. A derived field is ``null`` when it is nullable and not fixed
+    by other fields (``gait.H_mm``, ``gait.h_max_mm``: SPEC §2.11's defaults from the student's
+    legs), and left out otherwise (``gait.T_s`` = 4 (T_su + T_sw); ``gravity.g_mps2``, read only
+    for a custom environment).
+    """
+    doc: dict[str, Any] = {}
+    objects: dict[str, dict[str, Any]] = {"": doc}
+    for f in FIELDS[1:]:
+        if f.parent.startswith("legs.section"):
+            continue  # written with legs.section
+        parent = objects[f.parent]
+        if f.path == "legs.section":
+            kind = f.default
+            parent[f.key] = {"type": kind, **{p.key: p.default for p in SECTION_PARAMS[kind]}}
+        elif f.kind == "object":
+            parent[f.key] = objects[f.path] = {}
+        elif f.kind == "layout":
+            parent[f.key] = {}
+        elif f.default is DERIVED:
+            fixed = f.relative is not None and f.relative.lo == f.relative.hi
+            if f.nullable and not fixed:
+                parent[f.key] = None
+        else:
+            parent[f.key] = f.ui_default if f.default is REQUIRED else f.default
+    return doc
 
 
 # ------------------------------------------------------------------------------------------------

@@ -11,7 +11,8 @@ The engine and the assessment own the tables the screens need; this command writ
   thickness and the grid geometry (orientation constant, cell-centre and hip factors of
   :mod:`quadlab.engine.frames`), stages and phase labels;
 * ``web/src/model/generated/fields.ts`` — every input field (:mod:`quadlab.engine.fields`): path,
-  kind, unit, default, range, SPEC section, labels and owning step.
+  kind, unit, default, range (own, or relative to other fields), SPEC section, labels and owning
+  step; and ``DEFAULT_INPUT``, the document an input screen starts with.
 
 ``python -m quadlab.service.contract --check`` exits 1 (naming the stale files) instead of writing;
 ``tests/service/test_contract_committed.py`` runs the same comparison.
@@ -152,6 +153,9 @@ def _field_row(f: F.Field) -> dict[str, Any]:
         "required": f.default is F.REQUIRED and f.kind != "object",
         "derived": f.default is F.DERIVED,
         "lo": f.lo, "hi": f.hi, "loOpen": f.lo_open, "hiOpen": f.hi_open, "allowed": f.allowed,
+        "relative": None if f.relative is None else {
+            "of": list(f.relative.of), "lo": f.relative.lo, "hi": f.relative.hi,
+            "loOpen": f.relative.lo_open, "hiOpen": f.relative.hi_open},
         "choices": list(f.choices), "code": f.code, "nullable": f.nullable,
         "section": f.section, "innerOf": f.inner_of, "teacher": f.teacher, "uiDefault": f.ui_default,
         "spec": f.spec, "zh": f.zh, "en": f.en,
@@ -168,10 +172,17 @@ def fields_ts() -> str:
                F.MAX_STRIDE),
         _const("FIELDS", "Every input field in the order of SPEC §2.1 (the order of the error list, §2.12): "
                "its dotted path, kind, unit, default (null: required or derived from other fields), own range "
-               "lo/hi (open ends loOpen/hiOpen; null when it depends on other fields, then `allowed` says how), "
+               "lo/hi (open ends loOpen/hiOpen; null when it depends on other fields), `allowed` (the range as "
+               "text, SPEC's notation for a relative one), `relative` (null, or a range relative to other fields: "
+               "{of, lo, hi, loOpen, hiOpen} means [lo·Σ, hi·Σ] with Σ the sum of the fields `of` — H: of "
+               "[L1, L2], 0.25 – 0.9; h_max: of [L2], (0, 0.5]; T_s: of [T_su, T_sw], 4 – 4, a consistency rule), "
                "choices, error code, SPEC section, labels, teacher setting, and the design step that owns it.",
                rows),
         "export type InputField = (typeof FIELDS)[number];\nexport type FieldPath = InputField[\"path\"];\n",
+        _const("DEFAULT_INPUT", "The input document an input screen starts with: SPEC §2's defaults (uiDefault where "
+               "SPEC has none), an empty layout, the default section with its parameters; H_mm and h_max_mm null "
+               "(derived from the student's legs), no T_s (4 (T_su + T_sw)) and no g_mps2 (custom only).",
+               F.default_document()),
         "\n".join([
             "/** The field of a dotted path (`layout.<cell>` gives `layout`), or undefined. */",
             "export function fieldOf(path: string): InputField | undefined {",
