@@ -503,3 +503,16 @@ def test_every_save_is_in_the_record(client):
     assert ev[1]["inputs"]["gravity"] == {"environment": "mars"}
     assert all(e["started_at"] and e["ended_at"] for e in ev)
     assert client.get(s.url("/events")).status_code == 403
+
+
+def test_rel_tol_range_is_the_grading_module_s(app):
+    """SPEC §4.26's relative tolerance: 0 < rel_tol ≤ 0.1 (grading.REL_TOL_RANGE), default 0.005."""
+    t = people.teacher(app)
+    for value in (0, -0.01, 0.1000001, 0.2):
+        r = t.post("/api/classes", json={"name": "c", "settings": {"rel_tol": value}})
+        assert r.status_code == 422, value
+        err = r.json()["errors"][0]
+        assert err["field"].endswith("rel_tol") and err["message"] and err["message_en"], (value, err)
+    for value, want in ((0.1, 0.1), (1e-6, 1e-6), (None, 0.005)):
+        r = t.post("/api/classes", json={"name": "c", "settings": {} if value is None else {"rel_tol": value}})
+        assert r.status_code == 201 and r.json()["effective_settings"]["rel_tol"] == want, value

@@ -2,10 +2,24 @@
 from __future__ import annotations
 
 import math
+from typing import NamedTuple
 
 POINTS_PER_QUESTION = 5  # SPEC §4.26: 12 questions × 5 points
 QUESTIONS_PER_ATTEMPT = 12
-DEFAULT_REL_TOL = 0.005  # SPEC §4.26, a teacher setting
+
+
+class Range(NamedTuple):
+    """A setting's allowed interval: lo … hi, an end excluded when its ``*_open`` is True."""
+
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+
+
+DEFAULT_REL_TOL = 0.005  # SPEC §4.26, a teacher setting [-]
+REL_TOL_RANGE = Range(0.0, 0.1, lo_open=True)  # 0 < rel_tol ≤ 0.1 [-] (docs/decisions.md, teacher settings)
+REL_TOL_LABEL = ("数值答案相对容差", "relative tolerance of numeric answers")  # (zh-CN, en)
 ABS_TOL = 0.01  # SPEC §4.26, in the displayed unit
 ROUNDING_SLACK = 1e-9  # relative: an answer typed exactly at the bound (1.01 for 1.0) is accepted
 

@@ -11,6 +11,7 @@ from sqlalchemy.exc import IntegrityError
 from sqlalchemy.orm import Session
 
 from quadlab.assessment import steps as S
+from quadlab.assessment.grading import DEFAULT_REL_TOL
 from quadlab.engine.fields import BY_PATH
 from quadlab.engine.inputs import validate
 from quadlab.service import accounts
@@ -21,8 +22,7 @@ from quadlab.service.security import digest, hash_password, new_code
 
 RELEASE_POLICIES = ("after_each_question", "after_finish", "after_release")
 COUNTING = ("first_completed", "best", "last")
-DEFAULT_S_REF = 1.0  # SPEC §2.11
-DEFAULT_REL_TOL = 0.005  # SPEC §4.26
+DEFAULT_S_REF = BY_PATH["s_ref"].default  # SPEC §2.11
 DEFAULT_GRADED_DT_S = 0.01  # SPEC §4.18
 MAX_ROSTER_ROWS = 2000
 

@@ -12,7 +12,9 @@ The engine and the assessment own the tables the screens need; this command writ
   :mod:`quadlab.engine.frames`), stages and phase labels;
 * ``web/src/model/generated/fields.ts`` — every input field (:mod:`quadlab.engine.fields`): path,
   kind, unit, default, range (own, or relative to other fields), SPEC section, labels and owning
-  step; and ``DEFAULT_INPUT``, the document an input screen starts with.
+  step; and ``DEFAULT_INPUT``, the document an input screen starts with;
+* ``web/src/model/generated/settings.ts`` — the class settings that are not input fields
+  (:mod:`quadlab.assessment.grading`): ``REL_TOL`` (range, default, labels) and ``ABS_TOL``.
 
 ``python -m quadlab.service.contract --check`` exits 1 (naming the stale files) instead of writing;
 ``tests/service/test_contract_committed.py`` runs the same comparison.
@@ -25,6 +27,7 @@ import sys
 from pathlib import Path
 from typing import Any
 
+from quadlab.assessment import grading as G
 from quadlab.assessment import steps as S
 from quadlab.engine import catalog as C
 from quadlab.engine import fields as F
@@ -195,9 +198,25 @@ def fields_ts() -> str:
     return _module("src/quadlab/engine/fields.py (owning steps: src/quadlab/assessment/steps.py)", parts)
 
 
+def settings_ts() -> str:
+    """The class settings that are not input fields, as TypeScript (``settings.ts``)."""
+    r = G.REL_TOL_RANGE
+    rel_tol = {"lo": r.lo, "hi": r.hi, "loOpen": r.lo_open, "hiOpen": r.hi_open, "default": G.DEFAULT_REL_TOL,
+               "unit": "", "zh": G.REL_TOL_LABEL[0], "en": G.REL_TOL_LABEL[1]}
+    parts = [
+        _const("REL_TOL", "SPEC §4.26: a class's relative tolerance of numeric answers [-] (an answer counts "
+               "within max(rel_tol·|a_ref|, ABS_TOL)): range lo – hi (open ends loOpen/hiOpen), SPEC's default, "
+               "unit (\"\" dimensionless) and labels.", rel_tol),
+        _const("ABS_TOL", "SPEC §4.26: the absolute floor of the tolerance, in the displayed unit of the answer.",
+               G.ABS_TOL),
+    ]
+    return _module("src/quadlab/assessment/grading.py", parts)
+
+
 def generated() -> dict[Path, str]:
     """Every generated file: its path relative to the repository root -> its text."""
-    return {OUT_DIR / "steps.ts": steps_ts(), OUT_DIR / "catalog.ts": catalog_ts(), OUT_DIR / "fields.ts": fields_ts()}
+    return {OUT_DIR / "steps.ts": steps_ts(), OUT_DIR / "catalog.ts": catalog_ts(), OUT_DIR / "fields.ts": fields_ts(),
+            OUT_DIR / "settings.ts": settings_ts()}
 
 
 def stale(root: Path = ROOT) -> list[Path]:

@@ -7,6 +7,7 @@ from typing import Annotated, Any, Literal
 from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler, WithJsonSchema
 from pydantic_core import core_schema
 
+from quadlab.assessment.grading import DEFAULT_REL_TOL, REL_TOL_LABEL, REL_TOL_RANGE
 from quadlab.engine.fields import input_json_schema
 from quadlab.engine.result import SCHEMA_VERSION
 from quadlab.service.budgets import BoundedJson
@@ -129,7 +130,9 @@ class TeacherSettings(_Body):
     gait: dict[str, Any] | None = None
     dt_s: float | None = Field(default=None, description="locks every run's Δt; must equal graded_dt_s")
     s_ref: float | None = None
-    rel_tol: float | None = Field(default=None, gt=0, le=0.1, description="relative tolerance of numeric answers")
+    rel_tol: float | None = Field(
+        default=None, description=f"{REL_TOL_LABEL[1]} (default {DEFAULT_REL_TOL})",
+        **{"gt" if REL_TOL_RANGE.lo_open else "ge": REL_TOL_RANGE.lo, "lt" if REL_TOL_RANGE.hi_open else "le": REL_TOL_RANGE.hi})
     graded_dt_s: float | None = Field(default=None, description="Δt of the runs that count (default 0.01 s)")
     physics_check: bool | None = Field(default=None, description="show the physics-check (MuJoCo replay) panel "
                                        "after the walk; null or true shows it, false hides it")
