@@ -9,10 +9,12 @@ import pytest
 from quadlab.engine.fields import (
     BY_PATH,
     DERIVED,
+    ERROR_CODES,
     FIELDS,
     RELATIVE,
     REQUIRED,
     default_document,
+    echoed_json_schema,
     input_json_schema,
     relative_span,
 )
@@ -231,3 +233,70 @@ def test_default_document_is_spec_defaults_and_validates_once_instruments_are_pl
     # the derived values: H = L1 = 380 mm, h_max = L2/4 = 105 mm, T = 4 (10 + 10) = 80 s, lunar g
     assert (d.input["gait"]["H_mm"], d.input["gait"]["h_max_mm"], d.input["gait"]["T_s"]) == (380, 105, 80)
     assert d.input["gravity"]["g_mps2"] == 1.62
+
+
+def _at_edges(high: bool) -> dict:
+    """A valid document with every numeric field TOL beyond its accepted extreme (SPEC §2.11):
+    closed bounds 1e-9 outside, open ones 2e-9 inside; H and h_max at the extremes their legs allow."""
+    tol = 1e-9
+    doc = example_input(3)  # ellipse: a1 + a2 < 1 does not apply
+    doc["frame"].update(length_mm=1200 + tol if high else 600 - tol, width_mm=800 + tol if high else 400 - tol)
+    L1, L2 = (420 + tol, 480 + tol) if high else (320 - tol, 360 - tol)
+    doc["legs"].update(L1_mm=L1, L2_mm=L2)
+    doc["slope_deg"] = 30 + tol if high else -tol
+    doc["gravity"] = {"environment": "custom", "g_mps2": 20 + tol if high else 0.1 - tol}
+    doc["gait"] = {"T_su_s": 60, "T_sw_s": 60, "H_mm": 0.9 * (L1 + L2) + tol if high else 0.25 * (L1 + L2) - tol,
+                   "h_max_mm": L2 / 2 + tol if high else 2e-9, "a1": 1 - 2e-9 if high else 2e-9,
+                   "a2": 1 - 2e-9 if high else 2e-9, "k_S": 1 + tol if high else 2e-9, "mu": 2 + tol if high else -tol}
+    doc["dt_s"] = 0.1 if high else 0.001
+    doc["s_ref"] = 2 + tol if high else 2e-9
+    return doc
+
+
+@pytest.mark.parametrize("high", [False, True], ids=["low", "high"])
+def test_echoed_schema_holds_every_accepted_extreme(high):
+    v = jsonschema.Draft202012Validator(echoed_json_schema())
+    d = validate(_at_edges(high))
+    assert not isinstance(d, list), d
+    assert not list(v.iter_errors(d.input)), [e.message for e in v.iter_errors(d.input)]
+
+
+def test_echoed_schema_is_the_normalised_document_and_refuses_what_no_run_echoes():
+    schema = echoed_json_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    v = jsonschema.Draft202012Validator(schema)
+    norm = validate(example_input(2)).input
+    assert not list(v.iter_errors(norm))
+    assert schema["required"] == list(norm) and schema["properties"]["gait"]["required"] == list(norm["gait"])
+    gait = schema["properties"]["gait"]["properties"]
+    # H over every valid leg pair: 0.25 (320 + 360) = 170 to 0.90 (420 + 480) = 810 mm, each end
+    # widened by the tolerance of H and of both legs (0.25·2e-9 + 1e-9 below, 0.9·2e-9 + 1e-9 above)
+    assert gait["H_mm"]["minimum"] == pytest.approx(170 - 1.5e-9, abs=1e-12)
+    assert gait["H_mm"]["maximum"] == pytest.approx(810 + 2.8e-9, abs=1e-12)
+    assert gait["h_max_mm"]["exclusiveMinimum"] == 0 and gait["h_max_mm"]["maximum"] == pytest.approx(240 + 1.5e-9, abs=1e-12)
+    assert gait["T_s"]["minimum"] == pytest.approx(8 - 9e-9, abs=1e-12)  # 4 (1 + 1), 4·2e-9 + 1e-9
+    for path, value in (("gait.H_mm", 810.00001), ("gait.h_max_mm", 0.0), ("frame.length_mm", 1200.00001),
+                        ("gait.a1", 1.0), ("gravity.g_mps2", None), ("timeseries_stride", 1.5)):
+        bad = copy.deepcopy(norm)
+        parent = bad
+        for part in path.split(".")[:-1]:
+            parent = parent[part]
+        parent[path.rsplit(".", 1)[-1]] = value
+        assert list(v.iter_errors(bad)), path
+    for drop in ("T_s", "H_mm"):
+        bad = copy.deepcopy(norm)
+        del bad["gait"][drop]
+        assert list(v.iter_errors(bad)), drop
+    bad = copy.deepcopy(norm)
+    bad["legs"]["section"]["extra"] = 1
+    assert list(v.iter_errors(bad))
+
+
+def test_error_codes_list_every_code_the_validator_writes():
+    import inspect
+    import re
+
+    from quadlab.engine import inputs
+
+    written = set(re.findall(r'"(E_[A-Z_]+)"', inspect.getsource(inputs))) | {f.code for f in FIELDS}
+    assert written == set(ERROR_CODES)

@@ -29,9 +29,13 @@ from quadlab.engine.catalog import (
 
 __all__ = ["Field", "Relative", "FIELDS", "RELATIVE", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
            "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "relative_span", "default_document",
-           "input_json_schema"]
+           "ERROR_CODES", "input_json_schema", "echoed_json_schema"]
 
 TOL = 1e-9  # SPEC §2.11 Decision (range boundaries): tolerance in input units.
+# SPEC §2.12 error codes (the ``code`` of an invalid-input document's errors)
+ERROR_CODES = ("E_MATERIAL", "E_RANGE", "E_SECTION_TYPE", "E_SECTION_INNER", "E_SECTION_AREA",
+               "E_LAYOUT_CELL", "E_LAYOUT_DUPLICATE", "E_LAYOUT_COUNT", "E_INSTRUMENT", "E_TRAJECTORY",
+               "E_GRAVITY", "E_TIMING", "E_TYPE")
 MAX_STRIDE = 2**53  # largest integer an IEEE double (a JSON number) holds exactly.
 ENVIRONMENTS = (*GRAVITY, "custom")
 # every choice value -> (zh, en) name shown beside it in a message
@@ -383,3 +387,71 @@ def input_json_schema() -> dict[str, Any]:
     return {"title": "InputDocument", "description": "SPEC §2.1 input document (input units)",
             **s, "x-tolerance": TOL}
 
+
+
+# ------------------------------------------------------------------------------------------------
+# The JSON Schema of the normalised input document as a result echoes it (SPEC §6.1 ``input``)
+# ------------------------------------------------------------------------------------------------
+
+def _bound(x: float) -> float | int:
+    """A schema bound: integral values as integers (``0``, not ``0.0``)."""
+    return int(x) if float(x).is_integer() else x
+
+
+def _echoed_number(f: Field) -> dict[str, Any]:
+    """Bounds every accepted value satisfies: closed ends widened by TOL (SPEC §2.11), open ends at
+    the bound itself (an accepted value is more than TOL inside). A relative range takes the widest
+    span over the referenced fields' ranges, each of those widened by TOL as well."""
+    if f.kind == "integer":
+        return {"type": "integer", "minimum": int(f.lo), "maximum": int(f.hi)}
+    s: dict[str, Any] = {"type": "number"}
+    if f.relative is not None:
+        rel, refs = f.relative, [BY_PATH[p] for p in f.relative.of]
+        lo = rel.bounds([r.lo - TOL for r in refs])[0]
+        hi = rel.bounds([r.hi + TOL for r in refs])[1]
+        lo_open, hi_open = rel.lo_open, rel.hi_open
+    else:
+        lo, hi, lo_open, hi_open = f.lo, f.hi, f.lo_open, f.hi_open
+    if lo_open:
+        s["exclusiveMinimum"] = _bound(lo)
+    else:
+        s["minimum"] = lo - TOL
+    if hi_open:
+        s["exclusiveMaximum"] = _bound(hi)
+    else:
+        s["maximum"] = hi + TOL
+    return s
+
+
+def _echoed_object(members: list[Field]) -> dict[str, Any]:
+    props = {m.key: _echoed(m) for m in members}
+    return {"type": "object", "properties": props, "required": list(props), "additionalProperties": False}
+
+
+def _echoed(f: Field) -> dict[str, Any]:
+    if f.path == "legs.section":
+        return {"oneOf": [
+            {"type": "object",
+             "properties": {"type": {"const": kind}, **{p.key: _echoed_number(p) for p in params}},
+             "required": ["type", *(p.key for p in params)], "additionalProperties": False}
+            for kind, params in SECTION_PARAMS.items()]}
+    if f.kind == "object":
+        return _echoed_object(_children(f.path))
+    if f.kind == "layout":
+        return {"type": "object", "patternProperties": {"^[1-9]$": {"enum": list(f.choices)}},
+                "additionalProperties": False, "minProperties": 3, "maxProperties": len(f.choices)}
+    if f.kind == "choice":
+        return {"enum": list(f.choices)}
+    return _echoed_number(f)
+
+
+def echoed_json_schema() -> dict[str, Any]:
+    """The JSON Schema of the *normalised* input document (SPEC §6.1), derived from :data:`FIELDS`.
+
+    What a result echoes in ``input``: every key present (``required``, no others), defaults
+    resolved (``gravity.g_mps2`` the environment's g, ``gait.T_s``, ``gait.H_mm`` and
+    ``gait.h_max_mm`` numbers), the section as one of its four shapes and the layout as cells
+    "1"…"9". Bounds: see :func:`_echoed_number`. ``quadlab.result_schema`` puts it into
+    ``docs/result.schema.json``; the request body's schema is :func:`input_json_schema`.
+    """
+    return _echoed_object(_children(""))

@@ -21,6 +21,7 @@ import orjson
 from quadlab.engine import gait
 from quadlab.engine.catalog import PHASE_LABELS, STAGES
 from quadlab.engine.design import Design
+from quadlab.engine.fields import ERROR_CODES, echoed_json_schema
 from quadlab.engine.frames import hip_offsets
 from quadlab.engine.kinematics import Unreachable
 from quadlab.engine.mass import MassProperties
@@ -666,16 +667,14 @@ def _status_rules() -> list[dict]:
 def schema(replay: dict | None = None) -> dict[str, Any]:
     """The JSON Schema (2020-12) of the documents :func:`document` and :func:`invalid_input` write.
 
-    Made from the tables above; ``input`` is :data:`~quadlab.engine.input_schema.INPUT_SCHEMA`,
-    ``replay`` the section ``quadlab.replay`` adds (``$defs/replay``; given by
-    ``quadlab.result_schema``, which writes ``docs/result.schema.json``).
+    Made from the tables above; ``input`` is :func:`~quadlab.engine.fields.echoed_json_schema` (the
+    field table's normalised document), ``replay`` the section ``quadlab.replay`` adds
+    (``$defs/replay``; given by ``quadlab.result_schema``, which writes ``docs/result.schema.json``).
     """
-    from quadlab.engine.input_schema import ERROR_CODES, INPUT_SCHEMA
-
     run_properties: dict[str, Any] = {
         "schema_version": {"const": SCHEMA_VERSION},
         "status": {"enum": list(RUN_STATUSES)},
-        "input": INPUT_SCHEMA,
+        "input": echoed_json_schema(),
         "summary": obj(SUMMARY_FIELDS),
         "timeseries": _series_object((SCHEDULE_SERIES, KINEMATIC_SERIES, EVALUATION_SERIES, KNOWLEDGE_SERIES)),
         "extensions": obj((("summary", obj(EXTENSION_SUMMARY_FIELDS)),
