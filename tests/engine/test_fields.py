@@ -6,7 +6,18 @@ import math
 import jsonschema
 import pytest
 
-from quadlab.engine.fields import BY_PATH, DERIVED, FIELDS, REQUIRED, input_json_schema
+from quadlab.engine.fields import (
+    BY_PATH,
+    DERIVED,
+    ERROR_CODES,
+    FIELDS,
+    RELATIVE,
+    REQUIRED,
+    default_document,
+    echoed_json_schema,
+    input_json_schema,
+    relative_span,
+)
 from quadlab.engine.inputs import InputDocument, example_input, validate
 
 # SPEC §2.4–§2.11, copied by hand from the SPEC's tables: path -> (lo, hi, lo_open, hi_open, default)
@@ -129,3 +140,163 @@ def test_json_schema_accepts_the_spec_examples_and_refuses_what_the_validator_re
     assert schema["properties"]["frame"]["properties"]["length_mm"]["maximum"] == 1200
     assert math.isclose(schema["properties"]["gait"]["properties"]["a1"]["exclusiveMaximum"], 1.0)
     assert schema["required"] == ["frame", "legs", "layout"]
+
+
+# ---------------------------------------------------------------------------------------------
+# Ranges relative to other fields (SPEC §2.11): data in the table, checked by the validator
+# ---------------------------------------------------------------------------------------------
+
+def test_relative_ranges_give_the_spec_boundaries_by_hand():
+    # SPEC §2.11 with the default legs L1 = 380, L2 = 420 mm (hand calculation):
+    # H ∈ [0.25·800, 0.90·800] = [200, 720] mm, h_max ∈ (0, 420/2] = (0, 210] mm, T = 4·(10 + 10) = 80 s
+    H, h_max, T_s = BY_PATH["gait.H_mm"].relative, BY_PATH["gait.h_max_mm"].relative, BY_PATH["gait.T_s"].relative
+    assert H.bounds((380.0, 420.0)) == (200.0, 720.0) and (H.lo_open, H.hi_open) == (False, False)
+    assert h_max.bounds((420.0,)) == (0.0, 210.0) and (h_max.lo_open, h_max.hi_open) == (True, False)
+    assert T_s.bounds((10.0, 10.0)) == (80.0, 80.0)
+    assert [f.path for f in RELATIVE] == ["gait.T_s", "gait.H_mm", "gait.h_max_mm"]
+    assert all(f.lo is None and f.hi is None for f in RELATIVE)
+    # the widest ranges over SPEC §2.6's legs (L1 ∈ [320, 420], L2 ∈ [360, 480]) and §2.11's T_su, T_sw ∈ [1, 60]
+    assert relative_span(BY_PATH["gait.H_mm"]) == (170.0, 810.0)  # 0.25·680, 0.90·900
+    assert relative_span(BY_PATH["gait.h_max_mm"]) == (0.0, 240.0)  # 0, 480/2
+    assert relative_span(BY_PATH["gait.T_s"]) == (8.0, 480.0)  # 4·2, 4·120
+
+
+@pytest.mark.parametrize("path, value, message_en, message", [
+    ("gait.H_mm", 199, "body height H = 199 mm is outside the allowed range 0.25 (L1+L2) – 0.90 (L1+L2) = "
+     "200 – 720 mm.", "期望机身高度 H = 199 mm：超出允许范围 0.25 (L1+L2) – 0.90 (L1+L2) = 200 – 720 mm。"),
+    ("gait.H_mm", 721, "body height H = 721 mm is outside the allowed range 0.25 (L1+L2) – 0.90 (L1+L2) = "
+     "200 – 720 mm.", "期望机身高度 H = 721 mm：超出允许范围 0.25 (L1+L2) – 0.90 (L1+L2) = 200 – 720 mm。"),
+    ("gait.h_max_mm", 0, "foot lift height h_max = 0 mm is outside the allowed range (0, L2/2] = (0, 210] mm.",
+     "抬腿高度 h_max = 0 mm：超出允许范围 (0, L2/2] = (0, 210] mm。"),
+    ("gait.h_max_mm", 210.000001, "foot lift height h_max = 210.000001 mm is outside the allowed range "
+     "(0, L2/2] = (0, 210] mm.", "抬腿高度 h_max = 210.000001 mm：超出允许范围 (0, L2/2] = (0, 210] mm。"),
+    ("gait.T_s", 81, "cycle duration T = 81 s is inconsistent with 4 (T_su + T_sw) = 80 s (allowed 80 s).",
+     "完整周期 T = 81 s：与 4 (T_su + T_sw) = 80 s 不一致（允许 80 s）。"),
+])
+def test_just_outside_a_relative_range_gives_the_messages_of_before(path, value, message_en, message):
+    doc = _doc_with(path, value)  # SPEC §7.2: L1 = 380, L2 = 420 mm, T_su = T_sw = 10 s
+    code = "E_TIMING" if path == "gait.T_s" else "E_RANGE"
+    assert validate(doc) == [{"code": code, "field": path, "message": message, "message_en": message_en}]
+
+
+@pytest.mark.parametrize("path, inside", [
+    ("gait.H_mm", (200, 720, 200 - 0.5e-9, 720 + 0.5e-9)),
+    ("gait.h_max_mm", (2e-9, 210, 210 + 0.5e-9)),
+    ("gait.T_s", (80, 80 + 0.5e-9, 80 - 0.5e-9)),
+])
+def test_relative_range_edges_follow_the_tolerance(path, inside):
+    for x in inside:
+        assert not isinstance(validate(_doc_with(path, x)), list), (path, x)
+    outside = {"gait.H_mm": (200 - 2e-9, 720 + 2e-9), "gait.h_max_mm": (0.5e-9, 210 + 2e-9),
+               "gait.T_s": (80 + 2e-9, 80 - 2e-9)}[path]
+    for x in outside:
+        assert [e["field"] for e in validate(_doc_with(path, x))] == [path], (path, x)
+
+
+def test_relative_bounds_text_states_the_data():
+    # the SPEC notation quoted by the messages (``bounds``) evaluates, with the leg and phase
+    # symbols put in, to the data's bounds (sympy reads "0.25 (L1+L2)" as a product)
+    from sympy.parsing.sympy_parser import implicit_multiplication, parse_expr, standard_transformations
+
+    values = {"L1": 380.0, "L2": 420.0, "T_su": 7.0, "T_sw": 13.0}
+    paths = {"L1": "legs.L1_mm", "L2": "legs.L2_mm", "T_su": "gait.T_su_s", "T_sw": "gait.T_sw_s"}
+    tr = (*standard_transformations, implicit_multiplication)
+    for f in RELATIVE:
+        rel, text = f.relative, f.bounds
+        if ", " in text:  # interval notation "(0, L2/2]"
+            lo_open, hi_open, parts = text[0] == "(", text[-1] == ")", text[1:-1].split(", ")
+        else:  # "lo – hi" (closed) or one point
+            lo_open, hi_open, parts = False, False, text.split(" – ") if " – " in text else [text, text]
+        got = [float(parse_expr(p, local_dict={k: v for k, v in values.items()}, transformations=tr)) for p in parts]
+        assert all(BY_PATH[paths[s]].en.endswith(" " + s) for s in values)  # the symbols are the fields' own
+        want = rel.bounds([values[next(s for s, p in paths.items() if p == q)] for q in rel.of])
+        assert got == pytest.approx(list(want), abs=1e-12), f.path
+        assert (lo_open, hi_open) == (rel.lo_open, rel.hi_open), f.path
+
+
+def test_default_document_is_spec_defaults_and_validates_once_instruments_are_placed():
+    # SPEC §2.1–§2.11 defaults typed by hand (materials and section type: the screens' choice)
+    assert default_document() == {
+        "frame": {"material": "aluminium_alloy", "length_mm": 900, "width_mm": 600},
+        "legs": {"material": "titanium_alloy", "section": {"type": "rect_solid", "a_mm": 30, "b_mm": 40},
+                 "L1_mm": 380, "L2_mm": 420},
+        "slope_deg": 10, "layout": {}, "swing_trajectory": "rectangle", "gravity": {"environment": "moon"},
+        "gait": {"T_su_s": 10, "T_sw_s": 10, "H_mm": None, "h_max_mm": None, "a1": 0.5, "a2": 0.25,
+                 "k_S": 0.4, "mu": 0.1},
+        "dt_s": 0.01, "s_ref": 1, "timeseries_stride": 1,
+    }
+    assert list(default_document()) == [f.key for f in FIELDS if f.parent == "" and f.path]  # §2.1 order
+    assert isinstance(validate(default_document()), list)  # no instruments yet: E_LAYOUT_COUNT
+    doc = default_document()
+    doc["layout"] = {"2": "robotic_arm", "5": "radio_antenna", "8": "solar_panel"}
+    d = validate(doc)
+    # the derived values: H = L1 = 380 mm, h_max = L2/4 = 105 mm, T = 4 (10 + 10) = 80 s, lunar g
+    assert (d.input["gait"]["H_mm"], d.input["gait"]["h_max_mm"], d.input["gait"]["T_s"]) == (380, 105, 80)
+    assert d.input["gravity"]["g_mps2"] == 1.62
+
+
+def _at_edges(high: bool) -> dict:
+    """A valid document with every numeric field TOL beyond its accepted extreme (SPEC §2.11):
+    closed bounds 1e-9 outside, open ones 2e-9 inside; H and h_max at the extremes their legs allow."""
+    tol = 1e-9
+    doc = example_input(3)  # ellipse: a1 + a2 < 1 does not apply
+    doc["frame"].update(length_mm=1200 + tol if high else 600 - tol, width_mm=800 + tol if high else 400 - tol)
+    L1, L2 = (420 + tol, 480 + tol) if high else (320 - tol, 360 - tol)
+    doc["legs"].update(L1_mm=L1, L2_mm=L2)
+    doc["slope_deg"] = 30 + tol if high else -tol
+    doc["gravity"] = {"environment": "custom", "g_mps2": 20 + tol if high else 0.1 - tol}
+    doc["gait"] = {"T_su_s": 60, "T_sw_s": 60, "H_mm": 0.9 * (L1 + L2) + tol if high else 0.25 * (L1 + L2) - tol,
+                   "h_max_mm": L2 / 2 + tol if high else 2e-9, "a1": 1 - 2e-9 if high else 2e-9,
+                   "a2": 1 - 2e-9 if high else 2e-9, "k_S": 1 + tol if high else 2e-9, "mu": 2 + tol if high else -tol}
+    doc["dt_s"] = 0.1 if high else 0.001
+    doc["s_ref"] = 2 + tol if high else 2e-9
+    return doc
+
+
+@pytest.mark.parametrize("high", [False, True], ids=["low", "high"])
+def test_echoed_schema_holds_every_accepted_extreme(high):
+    v = jsonschema.Draft202012Validator(echoed_json_schema())
+    d = validate(_at_edges(high))
+    assert not isinstance(d, list), d
+    assert not list(v.iter_errors(d.input)), [e.message for e in v.iter_errors(d.input)]
+
+
+def test_echoed_schema_is_the_normalised_document_and_refuses_what_no_run_echoes():
+    schema = echoed_json_schema()
+    jsonschema.Draft202012Validator.check_schema(schema)
+    v = jsonschema.Draft202012Validator(schema)
+    norm = validate(example_input(2)).input
+    assert not list(v.iter_errors(norm))
+    assert schema["required"] == list(norm) and schema["properties"]["gait"]["required"] == list(norm["gait"])
+    gait = schema["properties"]["gait"]["properties"]
+    # H over every valid leg pair: 0.25 (320 + 360) = 170 to 0.90 (420 + 480) = 810 mm, each end
+    # widened by the tolerance of H and of both legs (0.25·2e-9 + 1e-9 below, 0.9·2e-9 + 1e-9 above)
+    assert gait["H_mm"]["minimum"] == pytest.approx(170 - 1.5e-9, abs=1e-12)
+    assert gait["H_mm"]["maximum"] == pytest.approx(810 + 2.8e-9, abs=1e-12)
+    assert gait["h_max_mm"]["exclusiveMinimum"] == 0 and gait["h_max_mm"]["maximum"] == pytest.approx(240 + 1.5e-9, abs=1e-12)
+    assert gait["T_s"]["minimum"] == pytest.approx(8 - 9e-9, abs=1e-12)  # 4 (1 + 1), 4·2e-9 + 1e-9
+    for path, value in (("gait.H_mm", 810.00001), ("gait.h_max_mm", 0.0), ("frame.length_mm", 1200.00001),
+                        ("gait.a1", 1.0), ("gravity.g_mps2", None), ("timeseries_stride", 1.5)):
+        bad = copy.deepcopy(norm)
+        parent = bad
+        for part in path.split(".")[:-1]:
+            parent = parent[part]
+        parent[path.rsplit(".", 1)[-1]] = value
+        assert list(v.iter_errors(bad)), path
+    for drop in ("T_s", "H_mm"):
+        bad = copy.deepcopy(norm)
+        del bad["gait"][drop]
+        assert list(v.iter_errors(bad)), drop
+    bad = copy.deepcopy(norm)
+    bad["legs"]["section"]["extra"] = 1
+    assert list(v.iter_errors(bad))
+
+
+def test_error_codes_list_every_code_the_validator_writes():
+    import inspect
+    import re
+
+    from quadlab.engine import inputs
+
+    written = set(re.findall(r'"(E_[A-Z_]+)"', inspect.getsource(inputs))) | {f.code for f in FIELDS}
+    assert written == set(ERROR_CODES)

@@ -27,10 +27,15 @@ from quadlab.engine.catalog import (
     TRAJECTORY_NAMES,
 )
 
-__all__ = ["Field", "FIELDS", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
-           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "input_json_schema"]
+__all__ = ["Field", "Relative", "FIELDS", "RELATIVE", "BY_PATH", "REQUIRED", "DERIVED", "SECTION_PARAMS", "INNER_OUTER",
+           "MAX_STRIDE", "TOL", "ENVIRONMENTS", "CHOICE_NAMES", "interval", "number_text", "relative_span", "default_document",
+           "ERROR_CODES", "input_json_schema", "echoed_json_schema"]
 
 TOL = 1e-9  # SPEC §2.11 Decision (range boundaries): tolerance in input units.
+# SPEC §2.12 error codes (the ``code`` of an invalid-input document's errors)
+ERROR_CODES = ("E_MATERIAL", "E_RANGE", "E_SECTION_TYPE", "E_SECTION_INNER", "E_SECTION_AREA",
+               "E_LAYOUT_CELL", "E_LAYOUT_DUPLICATE", "E_LAYOUT_COUNT", "E_INSTRUMENT", "E_TRAJECTORY",
+               "E_GRAVITY", "E_TIMING", "E_TYPE")
 MAX_STRIDE = 2**53  # largest integer an IEEE double (a JSON number) holds exactly.
 ENVIRONMENTS = (*GRAVITY, "custom")
 # every choice value -> (zh, en) name shown beside it in a message
@@ -58,15 +63,42 @@ Kind = Literal["object", "number", "integer", "choice", "layout"]
 
 
 @dataclass(frozen=True)
+class Relative:
+    """A range proportional to other fields: ``[lo·Σ, hi·Σ]`` with Σ the sum of the fields ``of``.
+
+    ``lo``/``hi`` are dimensionless factors, ``lo_open``/``hi_open`` mark open ends (compared with
+    :data:`TOL` like a field's own range). SPEC §2.11: ``gait.H_mm`` is
+    ``Relative(("legs.L1_mm", "legs.L2_mm"), 0.25, 0.90)`` (0.25 (L1+L2) – 0.90 (L1+L2)),
+    ``gait.h_max_mm`` is ``Relative(("legs.L2_mm",), 0.0, 0.5, lo_open=True)`` ((0, L2/2]) and
+    ``gait.T_s`` is ``Relative(("gait.T_su_s", "gait.T_sw_s"), 4.0, 4.0)`` — one point, so a
+    consistency rule (4 (T_su + T_sw); ``E_TIMING`` when a given value differs).
+    """
+
+    of: tuple[str, ...]
+    lo: float
+    hi: float
+    lo_open: bool = False
+    hi_open: bool = False
+
+    def bounds(self, values: tuple[float, ...] | list[float]) -> tuple[float, float]:
+        """(lo·Σ, hi·Σ) in the field's unit for the values of ``of`` (same order, their units)."""
+        total = sum(values)
+        return self.lo * total, self.hi * total
+
+
+@dataclass(frozen=True)
 class Field:
     """One input field.
 
     ``lo``/``hi`` (with ``lo_open``/``hi_open``) are the field's own range, compared with the
-    tolerance :data:`TOL`; ``bounds`` is the text of a range that depends on other fields (then
-    ``lo``/``hi`` are None and the rule is a cross-field one of SPEC §2.12). ``code`` is the error
-    code of a value outside the range or the choices. ``section`` names the section type a
-    ``legs.section.*`` parameter belongs to; ``inner_of`` the outer parameter an inner one must stay
-    below. ``ui_default`` is what an input screen starts with when SPEC gives no default.
+    tolerance :data:`TOL`. A range that depends on other fields is ``relative`` (a
+    :class:`Relative`: factors of the sum of other fields, checked by the cross-field rules of
+    SPEC §2.12 once those fields passed their own checks); then ``lo``/``hi`` are None and
+    ``bounds`` is its text in SPEC §2.11's notation, which the messages quote. ``bounds`` is also
+    the text of the layout's count rule ("3 – 5"). ``code`` is the error code of a value outside the
+    range or the choices. ``section`` names the section type a ``legs.section.*`` parameter belongs
+    to; ``inner_of`` the outer parameter an inner one must stay below. ``ui_default`` is what an
+    input screen starts with when SPEC gives no default.
     """
 
     path: str
@@ -81,6 +113,7 @@ class Field:
     lo_open: bool = False
     hi_open: bool = False
     bounds: str | None = None
+    relative: Relative | None = None
     choices: tuple[str, ...] = ()
     code: str = "E_RANGE"
     nullable: bool = False
@@ -180,11 +213,14 @@ FIELDS: tuple[Field, ...] = (
     Field("gait.T_sw_s", "number", "摆动相时长 T_sw", "swing-phase duration T_sw", "§2.11", unit="s",
           default=10.0, lo=1.0, hi=60.0, teacher=True),
     Field("gait.T_s", "number", "完整周期 T", "cycle duration T", "§2.11", unit="s", default=DERIVED,
-          bounds="4 (T_su + T_sw)", nullable=True, teacher=True),
+          relative=Relative(("gait.T_su_s", "gait.T_sw_s"), 4.0, 4.0), bounds="4 (T_su + T_sw)",
+          nullable=True, teacher=True),
     Field("gait.H_mm", "number", "期望机身高度 H", "body height H", "§2.11", unit="mm", default=DERIVED,
-          bounds="0.25 (L1+L2) – 0.90 (L1+L2)", nullable=True, teacher=True),
+          relative=Relative(("legs.L1_mm", "legs.L2_mm"), 0.25, 0.90), bounds="0.25 (L1+L2) – 0.90 (L1+L2)",
+          nullable=True, teacher=True),
     Field("gait.h_max_mm", "number", "抬腿高度 h_max", "foot lift height h_max", "§2.11", unit="mm",
-          default=DERIVED, bounds="(0, L2/2]", nullable=True, teacher=True),
+          default=DERIVED, relative=Relative(("legs.L2_mm",), 0.0, 0.5, lo_open=True), bounds="(0, L2/2]",
+          nullable=True, teacher=True),
     Field("gait.a1", "number", "抬腿阶段时间系数 a1", "lift-stage fraction a1", "§2.11", default=0.5,
           lo=0.0, hi=1.0, lo_open=True, hi_open=True, teacher=True),
     Field("gait.a2", "number", "落腿阶段时间系数 a2", "lowering-stage fraction a2", "§2.11", default=0.25,
@@ -201,6 +237,8 @@ FIELDS: tuple[Field, ...] = (
           lo=1.0, hi=float(MAX_STRIDE)),
 )
 BY_PATH = MappingProxyType({f.path: f for f in FIELDS})
+# the fields whose range is relative to other fields, in table order (cross-field rules, SPEC §2.12)
+RELATIVE: tuple[Field, ...] = tuple(f for f in FIELDS if f.relative is not None)
 # SPEC §2.5: section type -> its parameter fields in the order of §2.5
 SECTION_PARAMS = MappingProxyType({
     kind: tuple(f for f in FIELDS if f.section == kind) for kind in SECTION_TYPES
@@ -210,6 +248,51 @@ INNER_OUTER = MappingProxyType({
     kind: tuple((f.key, f.inner_of) for f in params if f.inner_of)
     for kind, params in SECTION_PARAMS.items() if any(f.inner_of for f in params)
 })
+
+
+def relative_span(f: Field) -> tuple[float, float]:
+    """The widest range a relative field can have over every valid value of the fields it follows.
+
+    ``(lo·Σ lo_i, hi·Σ hi_i)`` with the referenced fields' own ranges (factors are ≥ 0), e.g.
+    ``gait.H_mm`` over L1 ∈ [320, 420], L2 ∈ [360, 480]: (170, 810) mm; ``gait.T_s``: (8, 480) s.
+    """
+    rel = f.relative
+    if rel is None:
+        raise ValueError(f"{f.path} has no relative range")
+    refs = [BY_PATH[p] for p in rel.of]
+    return rel.bounds([r.lo for r in refs])[0], rel.bounds([r.hi for r in refs])[1]
+
+
+def default_document() -> dict[str, Any]:
+    """The input document an input screen starts with (SPEC §2 defaults, ``ui_default`` where SPEC
+    has none), in the key order of §2.1; input units.
+
+    The layout is empty (the student places 3 – 5 instruments); ``legs.section`` is the default
+    type with its parameters' defaults. A derived field is ``null`` when it is nullable and not fixed
+    by other fields (``gait.H_mm``, ``gait.h_max_mm``: SPEC §2.11's defaults from the student's
+    legs), and left out otherwise (``gait.T_s`` = 4 (T_su + T_sw); ``gravity.g_mps2``, read only
+    for a custom environment).
+    """
+    doc: dict[str, Any] = {}
+    objects: dict[str, dict[str, Any]] = {"": doc}
+    for f in FIELDS[1:]:
+        if f.parent.startswith("legs.section"):
+            continue  # written with legs.section
+        parent = objects[f.parent]
+        if f.path == "legs.section":
+            kind = f.default
+            parent[f.key] = {"type": kind, **{p.key: p.default for p in SECTION_PARAMS[kind]}}
+        elif f.kind == "object":
+            parent[f.key] = objects[f.path] = {}
+        elif f.kind == "layout":
+            parent[f.key] = {}
+        elif f.default is DERIVED:
+            fixed = f.relative is not None and f.relative.lo == f.relative.hi
+            if f.nullable and not fixed:
+                parent[f.key] = None
+        else:
+            parent[f.key] = f.ui_default if f.default is REQUIRED else f.default
+    return doc
 
 
 # ------------------------------------------------------------------------------------------------
@@ -224,6 +307,9 @@ def _annotate(f: Field, schema: dict[str, Any]) -> dict[str, Any]:
         out["x-unit"] = f.unit
     if f.bounds and f.lo is None:
         out["x-allowed"] = f.bounds
+    if f.relative is not None:
+        r = f.relative
+        out["x-relative"] = {"of": list(r.of), "lo": r.lo, "hi": r.hi, "loOpen": r.lo_open, "hiOpen": r.hi_open}
     if f.code != "E_RANGE" or f.kind == "number":
         out["x-error-code"] = f.code
     return out
@@ -293,10 +379,79 @@ def input_json_schema() -> dict[str, Any]:
 
     Bounds are the field's own range (``minimum``/``exclusiveMinimum`` …; SPEC compares them with
     a tolerance of 1e-9, ``x-tolerance``); ranges that depend on other fields are given as text in
-    ``x-allowed``. Each property carries its zh-CN label (``x-label-zh``), SPEC section (``x-spec``),
+    ``x-allowed`` and as data in ``x-relative`` (``{of, lo, hi, loOpen, hiOpen}``: factors of the
+    sum of the fields ``of``, :class:`Relative`). Each property carries its zh-CN label (``x-label-zh``), SPEC section (``x-spec``),
     unit (``x-unit``) and error code (``x-error-code``). Unknown keys are ignored (SPEC §2.1).
     """
     s = _object("", _children(""))
     return {"title": "InputDocument", "description": "SPEC §2.1 input document (input units)",
             **s, "x-tolerance": TOL}
 
+
+
+# ------------------------------------------------------------------------------------------------
+# The JSON Schema of the normalised input document as a result echoes it (SPEC §6.1 ``input``)
+# ------------------------------------------------------------------------------------------------
+
+def _bound(x: float) -> float | int:
+    """A schema bound: integral values as integers (``0``, not ``0.0``)."""
+    return int(x) if float(x).is_integer() else x
+
+
+def _echoed_number(f: Field) -> dict[str, Any]:
+    """Bounds every accepted value satisfies: closed ends widened by TOL (SPEC §2.11), open ends at
+    the bound itself (an accepted value is more than TOL inside). A relative range takes the widest
+    span over the referenced fields' ranges, each of those widened by TOL as well."""
+    if f.kind == "integer":
+        return {"type": "integer", "minimum": int(f.lo), "maximum": int(f.hi)}
+    s: dict[str, Any] = {"type": "number"}
+    if f.relative is not None:
+        rel, refs = f.relative, [BY_PATH[p] for p in f.relative.of]
+        lo = rel.bounds([r.lo - TOL for r in refs])[0]
+        hi = rel.bounds([r.hi + TOL for r in refs])[1]
+        lo_open, hi_open = rel.lo_open, rel.hi_open
+    else:
+        lo, hi, lo_open, hi_open = f.lo, f.hi, f.lo_open, f.hi_open
+    if lo_open:
+        s["exclusiveMinimum"] = _bound(lo)
+    else:
+        s["minimum"] = lo - TOL
+    if hi_open:
+        s["exclusiveMaximum"] = _bound(hi)
+    else:
+        s["maximum"] = hi + TOL
+    return s
+
+
+def _echoed_object(members: list[Field]) -> dict[str, Any]:
+    props = {m.key: _echoed(m) for m in members}
+    return {"type": "object", "properties": props, "required": list(props), "additionalProperties": False}
+
+
+def _echoed(f: Field) -> dict[str, Any]:
+    if f.path == "legs.section":
+        return {"oneOf": [
+            {"type": "object",
+             "properties": {"type": {"const": kind}, **{p.key: _echoed_number(p) for p in params}},
+             "required": ["type", *(p.key for p in params)], "additionalProperties": False}
+            for kind, params in SECTION_PARAMS.items()]}
+    if f.kind == "object":
+        return _echoed_object(_children(f.path))
+    if f.kind == "layout":
+        return {"type": "object", "patternProperties": {"^[1-9]$": {"enum": list(f.choices)}},
+                "additionalProperties": False, "minProperties": 3, "maxProperties": len(f.choices)}
+    if f.kind == "choice":
+        return {"enum": list(f.choices)}
+    return _echoed_number(f)
+
+
+def echoed_json_schema() -> dict[str, Any]:
+    """The JSON Schema of the *normalised* input document (SPEC §6.1), derived from :data:`FIELDS`.
+
+    What a result echoes in ``input``: every key present (``required``, no others), defaults
+    resolved (``gravity.g_mps2`` the environment's g, ``gait.T_s``, ``gait.H_mm`` and
+    ``gait.h_max_mm`` numbers), the section as one of its four shapes and the layout as cells
+    "1"…"9". Bounds: see :func:`_echoed_number`. ``quadlab.result_schema`` puts it into
+    ``docs/result.schema.json``; the request body's schema is :func:`input_json_schema`.
+    """
+    return _echoed_object(_children(""))
