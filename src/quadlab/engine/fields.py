@@ -142,7 +142,7 @@ class Field:
 
 def number_text(x: float) -> str:
     """A bound or value as short text: 600 rather than 600.0, repr otherwise."""
-    if isinstance(x, float) and x.is_integer() and abs(x) < 1e15:
+    if isinstance(x, float) and x.is_integer() and abs(x) <= 2**53:
         return str(int(x))
     return repr(x)
 

@@ -44,7 +44,7 @@ def _plain(x: Any) -> Any:
     if isinstance(x, float):
         if x == 0.0:
             return 0
-        return int(x) if x.is_integer() and abs(x) < 2**53 else x
+        return int(x) if x.is_integer() and abs(x) <= 2**53 else x
     if isinstance(x, dict):
         return {str(k): _plain(v) for k, v in x.items()}
     if isinstance(x, (list, tuple)):

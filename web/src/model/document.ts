@@ -1,4 +1,5 @@
 // The SPEC §2.1 input document as the browser edits it, with the UI defaults of SPEC §2.
+import { DEFAULT_INPUT } from "./generated/fields";
 import type { components } from "./generated/openapi";
 
 /**
@@ -19,25 +20,12 @@ export interface InputDocument extends Omit<InputBody, "legs" | "gait" | "gravit
   gravity: NonNullable<InputBody["gravity"]>;
 }
 
-/** SPEC §2 defaults (the layout has none: the student places at least three instruments). */
+/**
+ * The SPEC §2 defaults, the engine's default document (the layout has none: the student places at
+ * least three instruments; H and h_max follow the legs, SPEC §2.11).
+ */
 export function defaultDocument(): InputDocument {
-  return {
-    frame: { material: "aluminium_alloy", length_mm: 900, width_mm: 600 },
-    legs: {
-      material: "titanium_alloy",
-      section: { type: "rect_solid", a_mm: 30, b_mm: 40 },
-      L1_mm: 380,
-      L2_mm: 420,
-    },
-    slope_deg: 10,
-    layout: {},
-    swing_trajectory: "rectangle",
-    gravity: { environment: "moon" },
-    gait: { T_su_s: 10, T_sw_s: 10, H_mm: null, h_max_mm: null, a1: 0.5, a2: 0.25, k_S: 0.4, mu: 0.1 },
-    dt_s: 0.01,
-    s_ref: 1.0,
-    timeseries_stride: 1,
-  };
+  return cloneDocument(DEFAULT_INPUT);
 }
 
 /**

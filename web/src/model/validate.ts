@@ -37,7 +37,7 @@ export function inRange(v: number, r: Range): boolean {
 }
 
 /** The unit key of a field table unit ("mm", "deg", "m/s²", "s", "" …). */
-function unitKey(unit: string): UnitKey {
+export function unitKey(unit: string): UnitKey {
   if (unit === "") return "none";
   if (unit === "m/s²") return "mps2";
   if (unit in UNITS) return unit as UnitKey;
@@ -62,14 +62,21 @@ const INNER_OF: Record<string, string> = Object.fromEntries(
   FIELDS.flatMap((f) => (f.innerOf ? [[f.path.slice("legs.section.".length), f.innerOf]] : [])),
 );
 
-/** The range of any field, derived ones (H, h_max, section parameters) included. */
+/**
+ * The range of a field relative to others (the field table's `relative`: factors lo, hi of the sum of
+ * the fields `of`), for the given values of those fields.
+ */
+export function relativeRange(field: string, values: (path: string) => number): Range | null {
+  const f = fieldOf(field);
+  const rel = f?.relative;
+  if (!f || !rel) return null;
+  const sum = rel.of.reduce((s, p) => s + values(p), 0);
+  return { lo: rel.lo * sum, hi: rel.hi * sum, loOpen: rel.loOpen, hiOpen: rel.hiOpen, unit: unitKey(f.unit) };
+}
+
+/** The range of any field, those that depend on other fields (H and h_max on the legs) included. */
 export function rangeOf(field: string, doc: InputDocument): Range | null {
-  if (RANGES[field]) return RANGES[field];
-  // the two ranges that depend on the legs (the field table states them as text, SPEC §2.11)
-  const L = doc.legs.L1_mm + doc.legs.L2_mm;
-  if (field === "gait.H_mm") return { lo: 0.25 * L, hi: 0.9 * L, unit: "mm" };
-  if (field === "gait.h_max_mm") return { lo: 0, hi: doc.legs.L2_mm / 2, loOpen: true, unit: "mm" };
-  return null;
+  return RANGES[field] ?? relativeRange(field, (p) => Number(get(doc, p)));
 }
 
 function rangeError(field: string, value: unknown, r: Range): FieldError | null {

@@ -1,44 +1,54 @@
 // The teacher pages' model: the class settings form (SPEC §2.11 ranges and defaults) and the
 // gradebook's query. Pure functions; the components only render them.
-import { fieldOf, TOL } from "../model/generated/fields";
-import { inRange, RANGES, rangeText, type FieldError, type Range } from "../model/validate";
+import { FIELDS, fieldOf, TOL, type InputField } from "../model/generated/fields";
+import { REL_TOL } from "../model/generated/settings";
+import { inRange, RANGES, rangeText, relativeRange, unitKey, type FieldError, type Range } from "../model/validate";
 
 export type ClassSettings = { gait?: Record<string, number> } & Record<string, unknown>;
 
-/** An input field a class may fix: the field table's range and default. */
-function inputSetting(field: string): { field: string; range: Range; specDefault: number | null } {
-  const f = fieldOf(field);
-  if (!f || !RANGES[field]) throw new Error(`${field} is not an input field with a range`);
-  return { field, range: RANGES[field], specDefault: typeof f.default === "number" ? f.default : null };
+/** A setting a class may fix: its range (the one the form accepts) and SPEC's default (null: none). */
+export interface SettingField {
+  field: string;
+  range: Range;
+  specDefault: number | null;
 }
-const L1 = RANGES["legs.L1_mm"];
-const L2 = RANGES["legs.L2_mm"];
 
 /**
- * The settings a teacher may fix, with their SPEC §2.11 ranges (the field table's; the class's own
- * graded Δt and tolerance are the service's). H and h_max depend on the student's legs (SPEC
- * §2.5): the page accepts the widest envelope, 0.25 (L1 + L2) – 0.90 (L1 + L2) and (0, L2/2] over
- * every allowed L1, L2; each student's run checks the exact range.
+ * An input field a class may fix: the field table's range and default. A range relative to other
+ * fields (H and h_max on the student's legs, SPEC §2.11) is its widest envelope over every allowed
+ * value of those fields; each student's run checks the exact range.
  */
-export const SETTING_FIELDS: { field: string; range: Range; specDefault: number | null }[] = [
-  inputSetting("gait.T_su_s"),
-  inputSetting("gait.T_sw_s"),
-  // null: computed from the student's legs (H = L1, h_max = L2/4, SPEC §2.11)
-  {
-    field: "gait.H_mm",
-    range: { lo: 0.25 * (L1.lo + L2.lo), hi: 0.9 * (L1.hi + L2.hi), unit: "mm" },
-    specDefault: null,
+function inputSetting(f: InputField): SettingField {
+  // the factors are positive: the lowest bound comes with the lowest values, the highest with the highest
+  const lowest = relativeRange(f.path, (p) => RANGES[p].lo);
+  const highest = relativeRange(f.path, (p) => RANGES[p].hi);
+  const range = RANGES[f.path] ?? (lowest && highest ? { ...lowest, hi: highest.hi } : null);
+  if (!range) throw new Error(`${f.path} is not an input field with a range`);
+  return { field: f.path, range, specDefault: typeof f.default === "number" ? f.default : null };
+}
+
+/**
+ * The settings a teacher may fix, in the field table's order: its teacher fields (T_s, a consistency
+ * rule of T_su and T_sw, is not one), the Δt of graded runs after Δt (the service's, with Δt's
+ * range) and the tolerance of numeric answers (the assessment's REL_TOL).
+ */
+export const SETTING_FIELDS: SettingField[] = FIELDS.filter(
+  (f) => f.teacher && f.kind === "number" && !(f.relative && f.relative.lo === f.relative.hi),
+).flatMap((f) => {
+  const s = inputSetting(f);
+  return f.path === "dt_s" ? [s, { ...s, field: "graded_dt_s" }] : [s];
+});
+SETTING_FIELDS.push({
+  field: "rel_tol",
+  range: {
+    lo: REL_TOL.lo,
+    hi: REL_TOL.hi,
+    loOpen: REL_TOL.loOpen,
+    hiOpen: REL_TOL.hiOpen,
+    unit: unitKey(REL_TOL.unit),
   },
-  { field: "gait.h_max_mm", range: { lo: 0, hi: L2.hi / 2, loOpen: true, unit: "mm" }, specDefault: null },
-  inputSetting("gait.a1"),
-  inputSetting("gait.a2"),
-  inputSetting("gait.k_S"),
-  inputSetting("gait.mu"),
-  inputSetting("dt_s"),
-  { ...inputSetting("dt_s"), field: "graded_dt_s" },
-  inputSetting("s_ref"),
-  { field: "rel_tol", range: { lo: 0, hi: 0.1, loOpen: true, unit: "none" }, specDefault: 0.005 },
-];
+  specDefault: REL_TOL.default,
+});
 
 /** The form: each setting's text as typed ("" = not set, the student's value or the default counts). */
 export type SettingsForm = Record<string, string>;
@@ -120,7 +130,7 @@ export function validateSettings(settings: SettingsForm): FieldError[] {
     // a phase the teacher leaves open keeps the student's value; the SPEC default is 10 s
     const phases = (["gait.T_su_s", "gait.T_sw_s"] as const).filter((f) => !(f in v) || f in ok);
     for (const f of phases) {
-      const T = ok[f] ?? 10;
+      const T = ok[f] ?? Number(fieldOf(f)?.default);
       const q = T / dt;
       if (Math.abs(q - Math.round(q)) > TOL) {
         errors.push({

@@ -2626,7 +2626,7 @@ export interface components {
             physics_check?: boolean | null;
             /**
              * Rel Tol
-             * @description relative tolerance of numeric answers
+             * @description relative tolerance of numeric answers (default 0.005)
              */
             rel_tol?: number | null;
             /** S Ref */
