@@ -11,6 +11,8 @@ from conftest import example
 from quiz_reference import STABILITY_POINTS_ROUNDED, answer
 from student import Student
 
+from quadlab.service.schemas import HintAdvice, ReturnTo, RunHint
+
 EX2 = "example2_centre_column"
 
 
@@ -312,6 +314,17 @@ def test_complete_experiment_and_grade(app):
     assert t.get("/api/classes/NOPE99/gradebook").status_code == 404
 
 
+def _published(rt: dict) -> None:
+    """A return_to is what OpenAPI's ReturnTo says: every key it has is named there (its hint's and
+    the advice's too), each of the named type."""
+    ReturnTo.model_validate(rt)
+    assert set(rt) <= set(ReturnTo.model_fields), set(rt) - set(ReturnTo.model_fields)
+    if rt.get("hint"):
+        assert set(rt["hint"]) <= set(RunHint.model_fields), set(rt["hint"]) - set(RunHint.model_fields)
+        for a in rt["hint"]["advice"]:
+            assert set(a) == set(HintAdvice.model_fields)
+
+
 def test_fall_sends_the_student_back_to_the_instruments(app):
     s = _learner(app)
     quiz = _to_walk(s, example("example1_layout1_falls"), right=None)
@@ -320,6 +333,7 @@ def test_fall_sends_the_student_back_to_the_instruments(app):
     body = r.json()
     assert body["run"]["status"] == "fell" and body["run"]["counts_for_grade"] is False
     back = body["return_to"]
+    _published(back)
     assert back["step"] == 4 and back["reason"] == "fell"
     assert back["first_exit"]["sample_index"] == 3001 and back["first_exit"]["phase_label"] == "BR"
     # the hint is served with the run (issue 9): phase, the crossed edge (its two feet), what helps
@@ -352,6 +366,8 @@ def test_unreachable_sends_the_student_back_to_the_geometry(app):
     body = s.run().json()
     assert body["run"]["status"] == "unreachable"
     # SPEC §4.21: the geometry is frame, legs, slope and gait; the slope is on step 2 (environment)
+    _published(body["return_to"])
+    _published(s.state()["return_to"])
     assert body["return_to"]["step"] == 2 and body["return_to"]["steps"] == [2, 3, 5, 6]
     assert body["return_to"]["unreachable"]["reason"] == "too_far"
     hint = body["return_to"]["hint"]
@@ -380,6 +396,7 @@ def test_only_dt_001_counts_and_the_first_completed_run(app):
     # back to the gait step with Δt = 0.01 s: this run counts
     st = s.ok(6, {"swing_trajectory": "rectangle", "dt_s": 0.01})
     assert st["next_step"] == 7 and st["return_to"] == {"step": 7, "reason": "design_changed", "changed_step": 6}
+    _published(st["return_to"])
     s.ok(7)
     s.ok(8)  # the answered questions stay answered: the steps are saved again
     assert s.run().json()["run"]["counts_for_grade"] is True

@@ -8,6 +8,7 @@ import pytest
 
 import people
 from quadlab.service.models import Attempt, AttemptQuestion, Run, SchoolClass, User
+from quadlab.service.schemas import LastRun
 
 T0 = datetime(2026, 12, 1, 8, 0, tzinfo=timezone.utc)
 
@@ -96,6 +97,8 @@ def test_row_contents(book):
     t.patch(f"/api/classes/{cls['code']}", json={"counting": "first_completed"})
     b = {r["student_number"]: r for r in _rows(t, cls)}["2024002"]
     assert b["last_run"] == {"status": "fell", "phase": "swing", "stage": 2, "t_s": 12.34, "reason": "zmp_outside"}
+    for row in (a, b, c):  # OpenAPI's LastRun names every key
+        assert set(row["last_run"]) <= set(LastRun.model_fields)
 
 
 def test_sort_filter_and_pages(book):

@@ -4,7 +4,7 @@ from __future__ import annotations
 from datetime import datetime
 from typing import Annotated, Any, Literal
 
-from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler, WithJsonSchema
+from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler, WithJsonSchema, model_serializer
 from pydantic_core import core_schema
 
 from quadlab.assessment.grading import DEFAULT_REL_TOL, REL_TOL_LABEL, REL_TOL_RANGE
@@ -52,6 +52,74 @@ class InvalidInput(BaseModel):
 
 class Health(BaseModel):
     status: Literal["ok"] = "ok"
+
+
+# --- records kept as JSON (an attempt's return_to, a gradebook row's last run) ------------------------
+
+def _no_defaults(schema: dict[str, Any]) -> None:
+    for prop in schema.get("properties", {}).values():
+        prop.pop("default", None)
+
+
+class _Given(BaseModel):
+    """A JSON record as it was written: optional keys it lacks stay absent (no null added), keys not
+    named here pass through; in OpenAPI the optional keys are optional (no default)."""
+    model_config = ConfigDict(extra="allow", json_schema_extra=_no_defaults)
+
+    @model_serializer(mode="wrap")
+    def _only_given(self, handler):  # noqa: ANN001, ANN202 (pydantic's wrap serializer)
+        out = handler(self)
+        return {k: v for k, v in out.items() if k in self.model_fields_set or k in (self.model_extra or {})}
+
+
+class HintAdvice(_Given):
+    """One piece of advice of a hint (assessment/hints.py)."""
+    code: str
+    step: int | None = Field(description="the design step that owns the input (null: the teacher's)")
+    text_zh: str
+    text_en: str
+
+
+class RunHint(_Given):
+    """The hint after a fall or an unreachable plan (assessment/hints.py)."""
+    kind: Literal["fell", "unreachable"]
+    t_s: float = Field(description="time of the event")
+    shown_t_s: float | None = Field(description="time of the written sample shown for it")
+    phase_label: str
+    phase_zh: str | None = None
+    phase_en: str | None = None
+    reason: str
+    text_zh: str
+    text_en: str
+    advice: list[HintAdvice]
+    edge_feet: list[int] | None = Field(default=None, description="fell: legs [A, B] of the crossed edge")
+    edge_zh: str | None = None
+    edge_en: str | None = None
+    margin_mm: float | None = None
+    leg: int | None = Field(default=None, description="unreachable: the leg")
+    hip_foot_distance_mm: float | None = None
+
+
+class ReturnTo(_Given):
+    """Where a failed run or a changed design sent the student, and why (service/services.py)."""
+    step: int
+    reason: Literal["fell", "unreachable", "design_changed"]
+    steps: list[int] | None = Field(default=None, description="the steps whose inputs may change it")
+    run_id: int | None = None
+    changed_step: int | None = Field(default=None, description="design_changed: the step saved")
+    first_exit: dict[str, Any] | None = Field(default=None, description="fell: `summary.first_exit` (SPEC §6.2)")
+    unreachable: dict[str, Any] | None = Field(default=None, description="`summary.unreachable` (SPEC §6.2)")
+    hint: RunHint | None = None
+
+
+class LastRun(_Given):
+    """A gradebook row's last run: completed; fell (phase, stage, t_s, reason); unreachable (leg, reason, phase, t_s)."""
+    status: Literal["completed", "fell", "unreachable"]
+    phase: str | None = None
+    stage: int | None = None
+    t_s: float | None = None
+    leg: int | None = None
+    reason: str | None = None
 
 
 # --- accounts and sessions ------------------------------------------------------------------------
@@ -235,7 +303,7 @@ class GradebookRow(BaseModel):
     question_points: list[QuestionPoints]
     s_bar: float | None
     stability_points: float | None
-    last_run: dict[str, Any] | None = Field(description="status completed | fell (phase, stage, t_s) | unreachable (leg, reason, t_s)")
+    last_run: LastRun | None
     time_used_s: float | None
 
 
@@ -336,7 +404,7 @@ class AttemptState(AttemptSummary):
     class_: ClassBrief | None = Field(alias="class", serialization_alias="class")
     teacher_settings: dict[str, Any]
     effective_settings: EffectiveSettings
-    return_to: dict[str, Any] | None = Field(description="where a failed run sent the student, and why")
+    return_to: ReturnTo | None
     design: InputDocumentJSON = Field(description="the SPEC §2.1 document assembled from steps 2–6")
     steps: list[StepState]
     runs_list: list[RunView]
@@ -366,7 +434,7 @@ class RunRequest(_Body):
 
 class RunResponse(BaseModel):
     run: RunView
-    return_to: dict[str, Any] | None
+    return_to: ReturnTo | None
     result: Annotated[dict[str, Any], WithJsonSchema({"allOf": [{"$ref": RESULT_REF}]})] = Field(
         description="the SPEC §6 result document")
 

@@ -19,7 +19,7 @@ export type StudentRow = Schemas["StudentRow"];
 export type RosterAnswer = Schemas["RosterResult"];
 export type Gradebook = Schemas["Gradebook"];
 export type GradebookRow = Schemas["GradebookRow"];
-export type LastRun = { status: string; phase?: string; stage?: number; t_s?: number; leg?: number; reason?: string };
+export type LastRun = Schemas["LastRun"];
 export type StepEvent = Schemas["StepEventView"];
 export type AuditEvent = Schemas["AuditEventView"];
 

@@ -13,6 +13,9 @@ export type Question = Schemas["QuestionView"];
 export type AnswerResult = Schemas["AnswerResult"];
 export type AttemptState = Schemas["AttemptState"];
 export type RunResponse = Omit<Schemas["RunResponse"], "result"> & { result: ResultDoc };
+export type ReturnTo = Schemas["ReturnTo"];
+export type RunHint = Schemas["RunHint"];
+export type HintAdvice = Schemas["HintAdvice"];
 
 /** An attempt: a guest's carries its token, an enrolled student's is authorised by the session. */
 export interface AttemptInfo {

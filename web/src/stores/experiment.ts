@@ -58,30 +58,11 @@ export interface ExperimentState {
 }
 
 /** One piece of advice of a hint: its text and the design step that owns its input (null: the teacher's). */
-export interface HintAdvice {
-  code: string;
-  step: number | null;
-  text_zh: string;
-  text_en: string;
-}
+export type HintAdvice = API.HintAdvice;
 /** The server's hint after a fall or an unreachable plan (src/quadlab/assessment/hints.py). */
-export interface RunHint {
-  kind: "fell" | "unreachable";
-  t_s: number;
-  shown_t_s: number | null;
-  phase_label: string;
-  text_zh: string;
-  text_en: string;
-  advice: HintAdvice[];
-  edge_feet?: number[] | null;
-  leg?: number;
-}
+export type RunHint = API.RunHint;
 /** `return_to` of a run or an attempt: the step the student goes back to, why, and the hint. */
-export interface ReturnTo {
-  step: number;
-  reason: string;
-  hint?: RunHint | null;
-}
+export type ReturnTo = API.ReturnTo;
 
 export const state = reactive<ExperimentState>({
   doc: defaultDocument(),
@@ -316,9 +297,8 @@ export async function recordRun(): Promise<boolean> {
 }
 
 /** A `return_to` that comes from a failed run (a design change also sets one: not a failed run). */
-function failedRun(r: unknown): ReturnTo | null {
-  const rt = r as ReturnTo | null | undefined;
-  return rt && (rt.reason === "fell" || rt.reason === "unreachable") && typeof rt.step === "number" ? rt : null;
+function failedRun(rt: ReturnTo | null | undefined): ReturnTo | null {
+  return rt && (rt.reason === "fell" || rt.reason === "unreachable") ? rt : null;
 }
 
 /** The step a failed run sends the student back to: the server's (`return_to.step`), else the local rule. */

@@ -376,7 +376,7 @@ onBeforeUnmount(() => {
               <td data-testid="gb-quiz">{{ fmt(r.quiz_points) }}</td>
               <td>{{ fmt(r.s_bar, 3) }}</td>
               <td>{{ fmt(r.stability_points) }}</td>
-              <td data-testid="gb-last-run">{{ lastRunText(r.last_run as Acc.LastRun | null) }}</td>
+              <td data-testid="gb-last-run">{{ lastRunText(r.last_run) }}</td>
               <td>{{ duration(r.time_used_s) }}</td>
               <td v-for="q in book.questions" :key="`q${q}`">
                 {{ fmt(r.question_points.find((p) => p.position === q)?.points) }}

@@ -936,13 +936,7 @@ export interface components {
             quiz_points: number | null;
             /** Released */
             released: boolean;
-            /**
-             * Return To
-             * @description where a failed run sent the student, and why
-             */
-            return_to: {
-                [key: string]: unknown;
-            } | null;
+            return_to: components["schemas"]["ReturnTo"] | null;
             /** Runs */
             runs: number;
             /** Runs List */
@@ -1003,13 +997,7 @@ export interface components {
             quiz_points: number | null;
             /** Released */
             released: boolean;
-            /**
-             * Return To
-             * @description where a failed run sent the student, and why
-             */
-            return_to: {
-                [key: string]: unknown;
-            } | null;
+            return_to: components["schemas"]["ReturnTo"] | null;
             /** Runs */
             runs: number;
             /** Runs List */
@@ -1425,13 +1413,7 @@ export interface components {
             counted_attempt_id: string | null;
             /** Grade */
             grade: number | null;
-            /**
-             * Last Run
-             * @description status completed | fell (phase, stage, t_s) | unreachable (leg, reason, t_s)
-             */
-            last_run: {
-                [key: string]: unknown;
-            } | null;
+            last_run: components["schemas"]["LastRun"] | null;
             /** Name */
             name: string;
             /** Question Points */
@@ -1462,6 +1444,25 @@ export interface components {
              * @constant
              */
             status: "ok";
+        };
+        /**
+         * HintAdvice
+         * @description One piece of advice of a hint (assessment/hints.py).
+         */
+        HintAdvice: {
+            /** Code */
+            code: string;
+            /**
+             * Step
+             * @description the design step that owns the input (null: the teacher's)
+             */
+            step: number | null;
+            /** Text En */
+            text_en: string;
+            /** Text Zh */
+            text_zh: string;
+        } & {
+            [key: string]: unknown;
         };
         /**
          * IlabOutboxView
@@ -1753,6 +1754,29 @@ export interface components {
              * @constant
              */
             status: "invalid_input";
+        };
+        /**
+         * LastRun
+         * @description A gradebook row's last run: completed; fell (phase, stage, t_s, reason); unreachable (leg, reason, phase, t_s).
+         */
+        LastRun: {
+            /** Leg */
+            leg?: number | null;
+            /** Phase */
+            phase?: string | null;
+            /** Reason */
+            reason?: string | null;
+            /** Stage */
+            stage?: number | null;
+            /**
+             * Status
+             * @enum {string}
+             */
+            status: "completed" | "fell" | "unreachable";
+            /** T S */
+            t_s?: number | null;
+        } & {
+            [key: string]: unknown;
         };
         /** LoginBody */
         LoginBody: {
@@ -2378,6 +2402,48 @@ export interface components {
             number
         ];
         Result_vec3_or_null: components["schemas"]["Result_vec3"] | null;
+        /**
+         * ReturnTo
+         * @description Where a failed run or a changed design sent the student, and why (service/services.py).
+         */
+        ReturnTo: {
+            /**
+             * Changed Step
+             * @description design_changed: the step saved
+             */
+            changed_step?: number | null;
+            /**
+             * First Exit
+             * @description fell: `summary.first_exit` (SPEC §6.2)
+             */
+            first_exit?: {
+                [key: string]: unknown;
+            } | null;
+            hint?: components["schemas"]["RunHint"] | null;
+            /**
+             * Reason
+             * @enum {string}
+             */
+            reason: "fell" | "unreachable" | "design_changed";
+            /** Run Id */
+            run_id?: number | null;
+            /** Step */
+            step: number;
+            /**
+             * Steps
+             * @description the steps whose inputs may change it
+             */
+            steps?: number[] | null;
+            /**
+             * Unreachable
+             * @description `summary.unreachable` (SPEC §6.2)
+             */
+            unreachable?: {
+                [key: string]: unknown;
+            } | null;
+        } & {
+            [key: string]: unknown;
+        };
         /** RosterResult */
         RosterResult: {
             /** Students */
@@ -2400,6 +2466,61 @@ export interface components {
             /** Student Number */
             student_number: string;
         };
+        /**
+         * RunHint
+         * @description The hint after a fall or an unreachable plan (assessment/hints.py).
+         */
+        RunHint: {
+            /** Advice */
+            advice: components["schemas"]["HintAdvice"][];
+            /** Edge En */
+            edge_en?: string | null;
+            /**
+             * Edge Feet
+             * @description fell: legs [A, B] of the crossed edge
+             */
+            edge_feet?: number[] | null;
+            /** Edge Zh */
+            edge_zh?: string | null;
+            /** Hip Foot Distance Mm */
+            hip_foot_distance_mm?: number | null;
+            /**
+             * Kind
+             * @enum {string}
+             */
+            kind: "fell" | "unreachable";
+            /**
+             * Leg
+             * @description unreachable: the leg
+             */
+            leg?: number | null;
+            /** Margin Mm */
+            margin_mm?: number | null;
+            /** Phase En */
+            phase_en?: string | null;
+            /** Phase Label */
+            phase_label: string;
+            /** Phase Zh */
+            phase_zh?: string | null;
+            /** Reason */
+            reason: string;
+            /**
+             * Shown T S
+             * @description time of the written sample shown for it
+             */
+            shown_t_s: number | null;
+            /**
+             * T S
+             * @description time of the event
+             */
+            t_s: number;
+            /** Text En */
+            text_en: string;
+            /** Text Zh */
+            text_zh: string;
+        } & {
+            [key: string]: unknown;
+        };
         /** RunRequest */
         RunRequest: {
             /**
@@ -2415,10 +2536,7 @@ export interface components {
              * @description the SPEC §6 result document
              */
             result: components["schemas"]["ResultDocument"];
-            /** Return To */
-            return_to: {
-                [key: string]: unknown;
-            } | null;
+            return_to: components["schemas"]["ReturnTo"] | null;
             run: components["schemas"]["RunView"];
         };
         /** RunView */
