@@ -4,6 +4,7 @@
 import { INSTRUMENTS, SECTION_PARAMS, type InstrumentKey } from "./catalog";
 import type { InputDocument } from "./document";
 import { fieldOf, FIELDS, TOL } from "./generated/fields";
+import type { components } from "./generated/openapi";
 import { DESIGN_STEP_IDS } from "./generated/steps";
 import { UNITS, type UnitKey } from "./units";
 
@@ -15,12 +16,8 @@ export interface Range {
   unit: UnitKey;
 }
 
-export interface FieldError {
-  field: string;
-  code: string;
-  message: string;
-  message_en: string;
-}
+/** An error of one field, as the service's (OpenAPI's `ApiErrorItem`): code, dotted field, zh-CN and English. */
+export type FieldError = components["schemas"]["ApiErrorItem"];
 
 /** "600 – 1200 mm" for a closed range, "(0, 1)" or "(0, 210] mm" with open ends. */
 export function rangeText(r: Range, digits = 6): string {
