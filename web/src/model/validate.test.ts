@@ -1,6 +1,6 @@
 import { describe, expect, it } from "vitest";
 import { defaultDocument } from "./document";
-import { errorsByField, inRange, rangeOf, rangeText, validateDocument } from "./validate";
+import { errorsByField, fieldLabel, fieldUnit, inRange, rangeOf, rangeText, validateDocument } from "./validate";
 
 function valid() {
   const d = defaultDocument();
@@ -85,5 +85,22 @@ describe("validation (SPEC §2.12)", () => {
     d.legs.L1_mm = 1000;
     expect(Object.keys(errorsByField(validateDocument(d)))).toEqual(["frame.width_mm", "legs.L1_mm"]);
     expect(inRange(0.5, { lo: 0, hi: 1, loOpen: true, hiOpen: true, unit: "none" })).toBe(true);
+  });
+});
+
+describe("a field's label and unit on screen (the field table's)", () => {
+  it("typesets a symbol's digit as a subscript and capitalises English", () => {
+    expect(fieldLabel("legs.L1_mm", "zh-CN")).toBe("大腿长度 L₁");
+    expect(fieldLabel("legs.L1_mm", "en")).toBe("Thigh length L₁");
+    expect(fieldLabel("legs.section.a1_mm", "en")).toBe("Outer width a₁");
+    expect(fieldLabel("frame.length_mm", "zh-CN")).toBe("机架长度 l");
+    expect(fieldLabel("slope_deg", "en")).toBe("Slope angle θ");
+  });
+
+  it("maps the table's units to the screen's unit keys", () => {
+    expect(fieldUnit("frame.length_mm")).toBe("mm");
+    expect(fieldUnit("slope_deg")).toBe("deg");
+    expect(fieldUnit("gravity.g_mps2")).toBe("mps2");
+    expect(fieldUnit("gait.a1")).toBe("none");
   });
 });

@@ -41,6 +41,24 @@ export function unitKey(unit: string): UnitKey {
   throw new Error(`no unit key for the field table's unit ${unit}`);
 }
 
+const SUBSCRIPT = "₀₁₂₃₄₅₆₇₈₉";
+
+/**
+ * A field's label on screen: the field table's, in the language asked (English capitalised), with a
+ * symbol's digit as a subscript ("大腿长度 L1" -> "大腿长度 L₁", "outer width a1" -> "Outer width a₁").
+ */
+export function fieldLabel(path: string, lang: string): string {
+  const f = fieldOf(path);
+  if (!f) return path;
+  const text = lang === "en" ? f.en.charAt(0).toUpperCase() + f.en.slice(1) : f.zh;
+  return text.replace(/\b([A-Za-z])(\d)\b/g, (_, c: string, d: string) => c + SUBSCRIPT[+d]);
+}
+
+/** A field's unit key (the field table's unit). */
+export function fieldUnit(path: string): UnitKey {
+  return unitKey(fieldOf(path)?.unit ?? "");
+}
+
 const fieldRange = (f: (typeof FIELDS)[number]): Range | null =>
   f.lo === null || f.hi === null
     ? null

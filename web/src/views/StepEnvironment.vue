@@ -28,10 +28,8 @@ function setEnv(env: (typeof GRAVITY_ENVS)[number]) {
       v-if="state.doc.gravity.environment === 'custom'"
       v-model="state.doc.gravity.g_mps2 as number"
       field="gravity.g_mps2"
-      :label="$t('env.g')"
-      unit="mps2"
     />
-    <NumberField v-model="state.doc.slope_deg" field="slope_deg" :label="$t('env.slope')" unit="deg" />
+    <NumberField v-model="state.doc.slope_deg" field="slope_deg" />
     <svg viewBox="0 0 300 120" width="300" :aria-label="`${$t('env.slope')} = ${state.doc.slope_deg}°`" role="img">
       <polygon
         :points="`0,110 300,110 300,${110 - 300 * Math.tan(((Number.isFinite(state.doc.slope_deg) ? Math.min(30, Math.max(0, state.doc.slope_deg)) : 0) * Math.PI) / 180)}`"

@@ -21,8 +21,8 @@ const mass = computed(() => framePlateMass(state.doc));
         </option>
       </select>
     </label>
-    <NumberField v-model="state.doc.frame.length_mm" field="frame.length_mm" :label="$t('frame.length')" unit="mm" />
-    <NumberField v-model="state.doc.frame.width_mm" field="frame.width_mm" :label="$t('frame.width')" unit="mm" />
+    <NumberField v-model="state.doc.frame.length_mm" field="frame.length_mm" />
+    <NumberField v-model="state.doc.frame.width_mm" field="frame.width_mm" />
     <p class="muted">{{ $t("frame.thickness") }}</p>
     <p class="live" data-testid="live-plate-mass">{{ $t("frame.plateMass") }}: {{ formatNumber(mass) }} kg</p>
   </section>

@@ -54,11 +54,9 @@ const fmt = (v: number, d?: number) => formatNumber(v, d === undefined ? {} : { 
         :key="p"
         v-model="state.doc.legs.section[p] as number"
         :field="`legs.section.${p}`"
-        :label="p.replace('_mm', '')"
-        unit="mm"
       />
-      <NumberField v-model="state.doc.legs.L1_mm" field="legs.L1_mm" :label="$t('legs.L1')" unit="mm" />
-      <NumberField v-model="state.doc.legs.L2_mm" field="legs.L2_mm" :label="$t('legs.L2')" unit="mm" />
+      <NumberField v-model="state.doc.legs.L1_mm" field="legs.L1_mm" />
+      <NumberField v-model="state.doc.legs.L2_mm" field="legs.L2_mm" />
     </div>
     <div>
       <SectionDrawing :section="state.doc.legs.section" />

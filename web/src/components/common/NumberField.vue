@@ -7,19 +7,21 @@ import { computed, ref, watch } from "vue";
 import { parseNumberText } from "../../model/numberText";
 import { useI18n } from "vue-i18n";
 import { errorMap, state } from "../../stores/experiment";
-import { rangeOf, rangeText } from "../../model/validate";
-import { UNITS, type UnitKey } from "../../model/units";
+import { fieldLabel, fieldUnit, rangeOf, rangeText } from "../../model/validate";
+import { UNITS } from "../../model/units";
 
+// the label, unit and range are the field table's (a label may be given where the screen says more)
 const props = defineProps<{
   field: string;
-  label: string;
-  unit: UnitKey;
+  label?: string;
   step?: number;
   readonly?: boolean;
   placeholder?: string;
 }>();
 const model = defineModel<number | null>({ required: true });
 const { locale } = useI18n();
+const label = computed(() => props.label ?? fieldLabel(props.field, locale.value));
+const unit = computed(() => fieldUnit(props.field));
 const range = computed(() => rangeOf(props.field, state.doc));
 const errors = computed(() => errorMap.value[props.field] ?? []);
 const id = computed(() => `f-${props.field.replace(/\./g, "-")}`);
