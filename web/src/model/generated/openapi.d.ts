@@ -2342,7 +2342,7 @@ export interface components {
                 max_tilt_deg: components["schemas"]["Result_number"];
                 /** @description friction coefficient used (the what-if option or the design's) */
                 mu: components["schemas"]["Result_number"];
-                normal_force_at_t0_N: components["schemas"]["Result_number"][];
+                normal_force_at_t0_N: components["schemas"]["Result_legs_scalar"];
                 /** @description every option of quadlab.replay with the value used (null: the design's value / no limit) */
                 options: Record<string, never>;
                 peak_abs_joint_torque_Nm: components["schemas"]["Result_legs_pair"];
@@ -2351,7 +2351,7 @@ export interface components {
                 physics_steps: number;
                 /** @description g (sin θ − μ cos θ): a free block's acceleration down the slope (≤ 0: it holds) */
                 slide_acceleration_mps2: components["schemas"]["Result_number"];
-                slip_max_mm: components["schemas"]["Result_number"][];
+                slip_max_mm: components["schemas"]["Result_legs_scalar"];
                 tan_theta: components["schemas"]["Result_number"];
                 thresholds: {
                     slide_threshold_mm: components["schemas"]["Result_number"];
@@ -2368,31 +2368,95 @@ export interface components {
                 weight_N: components["schemas"]["Result_number"];
             };
             timeseries: {
-                alpha_deg: components["schemas"]["Result_number"][][];
-                beta_deg: components["schemas"]["Result_number"][][];
-                body_center_mm: components["schemas"]["Result_number"][][];
-                body_center_plan_mm: components["schemas"]["Result_number"][][];
+                alpha_deg: components["schemas"]["Result_legs_scalar"][];
+                beta_deg: components["schemas"]["Result_legs_scalar"][];
+                body_center_mm: components["schemas"]["Result_vec3"][];
+                body_center_plan_mm: components["schemas"]["Result_vec3"][];
                 body_contact: boolean[];
-                body_error_mm: components["schemas"]["Result_number"][][];
+                body_error_mm: components["schemas"]["Result_vec3"][];
                 foot_mm: components["schemas"]["Result_legs_vec3"][];
-                friction_force_N: components["schemas"]["Result_number"][][];
+                friction_force_N: components["schemas"]["Result_legs_scalar"][];
                 hip_mm: components["schemas"]["Result_legs_vec3"][];
-                in_contact: boolean[][];
+                in_contact: [
+                    boolean,
+                    boolean,
+                    boolean,
+                    boolean
+                ][];
                 joint_torque_Nm: components["schemas"]["Result_legs_pair"][];
-                joint_torque_e4_Nm: (number | null)[][][];
-                joint_torque_textbook_Nm: (number | null)[][][];
+                joint_torque_e4_Nm: [
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ]
+                ][];
+                joint_torque_textbook_Nm: [
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ],
+                    [
+                        number | null,
+                        number | null
+                    ]
+                ][];
                 knee_mm: components["schemas"]["Result_legs_vec3"][];
-                normal_force_N: components["schemas"]["Result_number"][][];
-                normal_force_e1_N: (number | null)[][];
-                normal_force_textbook_N: (number | null)[][];
+                normal_force_N: components["schemas"]["Result_legs_scalar"][];
+                normal_force_e1_N: [
+                    number | null,
+                    number | null,
+                    number | null,
+                    number | null
+                ][];
+                normal_force_textbook_N: [
+                    number | null,
+                    number | null,
+                    number | null,
+                    number | null
+                ][];
                 pitch_deg: components["schemas"]["Result_number"][];
                 roll_deg: components["schemas"]["Result_number"][];
-                slip_mm: (number | null)[][];
+                slip_mm: [
+                    number | null,
+                    number | null,
+                    number | null,
+                    number | null
+                ][];
                 t_s: components["schemas"]["Result_number"][];
                 tilt_deg: components["schemas"]["Result_number"][];
-                upslope_force_N: components["schemas"]["Result_number"][][];
-                upslope_force_e1_N: (number | null)[][];
-                upslope_force_textbook_N: (number | null)[][];
+                upslope_force_N: components["schemas"]["Result_legs_scalar"][];
+                upslope_force_e1_N: [
+                    number | null,
+                    number | null,
+                    number | null,
+                    number | null
+                ][];
+                upslope_force_textbook_N: [
+                    number | null,
+                    number | null,
+                    number | null,
+                    number | null
+                ][];
             };
         };
         Result_stage_index: number;
