@@ -5,8 +5,7 @@ import { useI18n } from "vue-i18n";
 import App from "./App.vue";
 import LanguageSwitch from "./components/common/LanguageSwitch.vue";
 import LoginPage from "./pages/LoginPage.vue";
-import EnrolPage from "./pages/EnrolPage.vue";
-import ClaimPage from "./pages/ClaimPage.vue";
+import JoinPage from "./pages/JoinPage.vue";
 import MyAttempts from "./pages/MyAttempts.vue";
 import { formatRoute, navigate, route, type Route } from "./router";
 import { loadSession, logout, session } from "./stores/session";
@@ -24,8 +23,8 @@ const PAGES: Partial<Record<Route["name"], Component>> = {
   home: App,
   attempt: App,
   login: LoginPage,
-  enrol: EnrolPage,
-  claim: ClaimPage,
+  enrol: JoinPage,
+  claim: JoinPage,
   mine: MyAttempts,
   teacher: TeacherClasses,
   teacherClass: TeacherClass,

@@ -20,12 +20,14 @@ export function failureOf(e: unknown): Shown[] {
   return [{ field: "", message: `请求失败：${String(e)}`, message_en: `The request failed: ${String(e)}` }];
 }
 
-export function useFormErrors(fields: string[]) {
+/** The errors of a form with these fields (a getter when they change with the route). */
+export function useFormErrors(fields: string[] | (() => string[])) {
+  const has = (f: string) => (typeof fields === "function" ? fields() : fields).includes(f);
   const { locale } = useI18n();
   const errors: Ref<Shown[]> = ref([]);
   const text = (m: Shown) => (locale.value === "en" ? m.message_en : m.message);
   const of = (field: string) => errors.value.filter((e) => e.field === field).map(text);
   // an error of a field the form does not have (or of none) is shown above the form
-  const general = computed(() => errors.value.filter((e) => !fields.includes(e.field)).map(text));
+  const general = computed(() => errors.value.filter((e) => !has(e.field)).map(text));
   return { errors, of, general, set: (e: unknown) => (errors.value = failureOf(e)), clear: () => (errors.value = []) };
 }
