@@ -12,11 +12,12 @@ a time.
 from __future__ import annotations
 
 import argparse
-import statistics
 import tempfile
 import time
 from datetime import datetime, timedelta, timezone
 from pathlib import Path
+
+from _timing import timed  # benchmarks/_timing.py (run as python benchmarks/<file>.py)
 
 
 def seed(app, students: int, attempts: int) -> tuple[str, str]:
@@ -86,14 +87,6 @@ def baseline(db, cls) -> list[dict]:
     return out
 
 
-def _time(fn, runs: int) -> tuple[float, float]:
-    wall, cpu = [], []
-    for _ in range(runs):
-        w0, c0 = time.perf_counter(), time.process_time()
-        fn()
-        wall.append(time.perf_counter() - w0)
-        cpu.append(time.process_time() - c0)
-    return statistics.median(wall), statistics.median(cpu)
 
 
 def main() -> None:
@@ -118,14 +111,14 @@ def main() -> None:
         csrf = client.post("/api/session", json={"username": user, "password": "bench-password"}).json()["csrf_token"]
         url = f"/api/classes/{code}/gradebook?sort=grade&order=desc&page_size=50"
         assert client.get(url).status_code == 200 and csrf
-        http = _time(lambda: client.get(url), args.runs)
-        all_rows = _time(lambda: client.get(url.replace("page_size=50", "page_size=500")), args.runs)
+        http = timed(lambda: client.get(url), args.runs)
+        all_rows = timed(lambda: client.get(url.replace("page_size=50", "page_size=500")), args.runs)
         with app.state.sessionmaker() as db:
             cls = db.query(SchoolClass).filter_by(code=code).one()
-            direct = _time(lambda: gradebook.page(db, cls, "grade", "desc", None, None, 1, 50), args.runs)
-            base = _time(lambda: (baseline(db, cls), db.expire_all()), max(3, args.runs // 3))
-        csv_t = _time(lambda: client.get(url + "&format=csv"), 3)
-        xlsx_t = _time(lambda: client.get(url + "&format=xlsx"), 3)
+            direct = timed(lambda: gradebook.page(db, cls, "grade", "desc", None, None, 1, 50), args.runs)
+            base = timed(lambda: (baseline(db, cls), db.expire_all()), max(3, args.runs // 3))
+        csv_t = timed(lambda: client.get(url + "&format=csv"), 3)
+        xlsx_t = timed(lambda: client.get(url + "&format=xlsx"), 3)
         app.state.engine.dispose()
     print(f"GET gradebook (HTTP, page of 50, sort=grade): median {http[0] * 1e3:.1f} ms wall, {http[1] * 1e3:.1f} ms CPU")
     print(f"GET gradebook (HTTP, all 500 rows):           median {all_rows[0] * 1e3:.1f} ms wall, {all_rows[1] * 1e3:.1f} ms CPU")

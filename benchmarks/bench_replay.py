@@ -19,7 +19,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import statistics
 import sys
 import time
 from pathlib import Path
@@ -33,17 +32,11 @@ from mujoco import rollout  # noqa: E402
 from quadlab.engine.inputs import validate  # noqa: E402
 from quadlab.physics import replay as rp  # noqa: E402
 
+from _timing import timed  # benchmarks/_timing.py (run as python benchmarks/<file>.py)
+
 EXAMPLE = ROOT.parent / "shared" / "spec" / "examples" / "example2_centre_column.input.json"
 
 
-def timed(fn, runs: int) -> tuple[float, float]:
-    wall, cpu = [], []
-    for _ in range(runs):
-        w, c = time.perf_counter(), time.process_time()
-        fn()
-        wall.append(time.perf_counter() - w)
-        cpu.append(time.process_time() - c)
-    return statistics.median(wall), statistics.median(cpu)
 
 
 def main() -> None:
