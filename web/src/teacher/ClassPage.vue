@@ -5,6 +5,7 @@
 import { computed, onBeforeUnmount, onMounted, reactive, ref, watch } from "vue";
 import { useI18n } from "vue-i18n";
 import * as Acc from "../api/accounts";
+import TabList from "../components/common/TabList.vue";
 import TeacherExplorer from "../components/explorer/TeacherExplorer.vue";
 import { rangeText } from "../model/validate";
 import { useFormErrors } from "../pages/form";
@@ -26,7 +27,8 @@ import {
 const { t, locale } = useI18n();
 const code = computed(() => (route.value.name === "teacherClass" ? route.value.code : ""));
 const cls = ref<Acc.ClassView | null>(null);
-const tab = ref<"gradebook" | "settings" | "students" | "audit" | "explorer">("gradebook");
+const TABS = ["gradebook", "settings", "students", "audit", "explorer"] as const;
+const tab = ref<(typeof TABS)[number]>("gradebook");
 const top = useFormErrors([]);
 const bi = (m: { message: string; message_en: string }) => (locale.value === "en" ? m.message_en : m.message);
 const when = (iso: string | null) => (iso ? new Date(iso).toLocaleString(locale.value) : "–");
@@ -306,20 +308,12 @@ onBeforeUnmount(() => {
           {{ $t("teacher.release") }}
         </button>
       </div>
-      <nav class="tabs" role="tablist">
-        <button
-          v-for="k in ['gradebook', 'settings', 'students', 'audit', 'explorer'] as const"
-          :key="k"
-          type="button"
-          role="tab"
-          :aria-selected="tab === k"
-          :class="{ active: tab === k }"
-          :data-testid="`tab-${k}`"
-          @click="tab = k"
-        >
-          {{ $t(`teacher.tabs.${k}`) }}
-        </button>
-      </nav>
+      <TabList
+        v-model="tab"
+        class="tabs"
+        :tabs="TABS.map((k) => ({ id: k, label: $t(`teacher.tabs.${k}`) }))"
+        :testid="(k) => `tab-${k}`"
+      />
 
       <!-- gradebook -->
       <section v-if="tab === 'gradebook'" data-testid="gradebook">

@@ -4,6 +4,7 @@
 import { computed, defineAsyncComponent, ref, type Component } from "vue";
 import type { ResultDoc } from "../../model/result";
 import { state } from "../../stores/experiment";
+import TabList from "../common/TabList.vue";
 import KpCursor from "./KpCursor.vue";
 import { PLACEMENT, pointsOfStep, type PointId } from "./pages";
 
@@ -29,20 +30,13 @@ const locked = (p: PointId) => PLACEMENT[p].afterQuestions && open.value > 0;
 <template>
   <section v-if="points.length" class="kp-panel" data-testid="kp-panel" :aria-label="$t('kp.heading')">
     <h3>{{ $t("kp.heading") }}</h3>
-    <div class="kp-tabs" role="tablist">
-      <button
-        v-for="p in points"
-        :key="p"
-        type="button"
-        role="tab"
-        :aria-selected="p === active"
-        :class="{ active: p === active }"
-        :data-testid="`kp-tab-${p}`"
-        @click="chosen = p"
-      >
-        {{ $t(`kp.points.${p}`) }}
-      </button>
-    </div>
+    <TabList
+      class="kp-tabs"
+      :model-value="active as PointId"
+      :tabs="points.map((p) => ({ id: p, label: $t(`kp.points.${p}`) }))"
+      :testid="(p) => `kp-tab-${p}`"
+      @update:model-value="(p) => (chosen = p)"
+    />
     <div v-if="active" role="tabpanel" :data-testid="`kp-page-${active}`">
       <p v-if="locked(active)" class="muted" data-testid="kp-locked">{{ $t("kp.locked") }}</p>
       <template v-else>
@@ -60,12 +54,7 @@ const locked = (p: PointId) => PLACEMENT[p].afterQuestions && open.value > 0;
   border: 1px solid var(--border, #d0d7de);
   border-radius: 6px;
 }
-.kp-tabs {
-  display: flex;
-  flex-wrap: wrap;
-  gap: 0.3rem;
-}
-.kp-tabs button.active {
+.kp-tabs :deep(button.active) {
   font-weight: 600;
   border-bottom: 2px solid var(--accent, #1d4ed8);
 }
