@@ -65,9 +65,11 @@ def test_fields_module_carries_relative_ranges_and_the_default_document():
 
     text = contract.fields_ts()
     # the rows' `relative` data, as the engine states SPEC §2.11's ranges
+    # span: the widest range over the legs, 0.25·(320+360) = 170 to 0.9·(420+480) = 810; 480/2 = 240
     assert ('"relative": {"of": ["legs.L1_mm", "legs.L2_mm"], "lo": 0.25, "hi": 0.9, "loOpen": false, '
-            '"hiOpen": false}') in text
-    assert '"relative": {"of": ["legs.L2_mm"], "lo": 0, "hi": 0.5, "loOpen": true, "hiOpen": false}' in text
+            '"hiOpen": false, "span": [170, 810]}') in text
+    assert ('"relative": {"of": ["legs.L2_mm"], "lo": 0, "hi": 0.5, "loOpen": true, "hiOpen": false, '
+            '"span": [0, 240]}') in text
     assert '"relative": {"of": ["gait.T_su_s", "gait.T_sw_s"], "lo": 4, "hi": 4' in text
     # DEFAULT_INPUT is the engine's default document, as a TypeScript literal
     body = text.split("export const DEFAULT_INPUT = ", 1)[1].split(" as const;", 1)[0]

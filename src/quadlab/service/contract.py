@@ -158,7 +158,8 @@ def _field_row(f: F.Field) -> dict[str, Any]:
         "lo": f.lo, "hi": f.hi, "loOpen": f.lo_open, "hiOpen": f.hi_open, "allowed": f.allowed,
         "relative": None if f.relative is None else {
             "of": list(f.relative.of), "lo": f.relative.lo, "hi": f.relative.hi,
-            "loOpen": f.relative.lo_open, "hiOpen": f.relative.hi_open},
+            "loOpen": f.relative.lo_open, "hiOpen": f.relative.hi_open,
+            "span": list(F.relative_span(f))},
         "choices": list(f.choices), "code": f.code, "nullable": f.nullable,
         "section": f.section, "innerOf": f.inner_of, "teacher": f.teacher, "uiDefault": f.ui_default,
         "spec": f.spec, "zh": f.zh, "en": f.en,
@@ -177,7 +178,8 @@ def fields_ts() -> str:
                "its dotted path, kind, unit, default (null: required or derived from other fields), own range "
                "lo/hi (open ends loOpen/hiOpen; null when it depends on other fields), `allowed` (the range as "
                "text, SPEC's notation for a relative one), `relative` (null, or a range relative to other fields: "
-               "{of, lo, hi, loOpen, hiOpen} means [lo·Σ, hi·Σ] with Σ the sum of the fields `of` — H: of "
+               "{of, lo, hi, loOpen, hiOpen} means [lo·Σ, hi·Σ] with Σ the sum of the fields `of`, `span` its widest "
+               "[lo, hi] over every allowed value of those fields — H: of "
                "[L1, L2], 0.25 – 0.9; h_max: of [L2], (0, 0.5]; T_s: of [T_su, T_sw], 4 – 4, a consistency rule), "
                "choices, error code, SPEC section, labels, teacher setting, and the design step that owns it.",
                rows),

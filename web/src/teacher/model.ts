@@ -2,7 +2,7 @@
 // gradebook's query. Pure functions; the components only render them.
 import { FIELDS, fieldOf, TOL, type InputField } from "../model/generated/fields";
 import { REL_TOL } from "../model/generated/settings";
-import { inRange, RANGES, rangeText, relativeRange, unitKey, type FieldError, type Range } from "../model/validate";
+import { inRange, RANGES, rangeText, unitKey, type FieldError, type Range } from "../model/validate";
 
 export type ClassSettings = { gait?: Record<string, number> } & Record<string, unknown>;
 
@@ -15,14 +15,16 @@ export interface SettingField {
 
 /**
  * An input field a class may fix: the field table's range and default. A range relative to other
- * fields (H and h_max on the student's legs, SPEC §2.11) is its widest envelope over every allowed
- * value of those fields; each student's run checks the exact range.
+ * fields (H and h_max on the student's legs, SPEC §2.11) is its widest span over every allowed value
+ * of those fields (the engine's `relative.span`); each student's run checks the exact range.
  */
 function inputSetting(f: InputField): SettingField {
-  // the factors are positive: the lowest bound comes with the lowest values, the highest with the highest
-  const lowest = relativeRange(f.path, (p) => RANGES[p].lo);
-  const highest = relativeRange(f.path, (p) => RANGES[p].hi);
-  const range = RANGES[f.path] ?? (lowest && highest ? { ...lowest, hi: highest.hi } : null);
+  const span = f.relative?.span;
+  const range =
+    RANGES[f.path] ??
+    (span
+      ? { lo: span[0], hi: span[1], loOpen: f.relative!.loOpen, hiOpen: f.relative!.hiOpen, unit: unitKey(f.unit) }
+      : null);
   if (!range) throw new Error(`${f.path} is not an input field with a range`);
   return { field: f.path, range, specDefault: typeof f.default === "number" ? f.default : null };
 }
@@ -34,21 +36,22 @@ function inputSetting(f: InputField): SettingField {
  */
 export const SETTING_FIELDS: SettingField[] = FIELDS.filter(
   (f) => f.teacher && f.kind === "number" && !(f.relative && f.relative.lo === f.relative.hi),
-).flatMap((f) => {
-  const s = inputSetting(f);
-  return f.path === "dt_s" ? [s, { ...s, field: "graded_dt_s" }] : [s];
-});
-SETTING_FIELDS.push({
-  field: "rel_tol",
-  range: {
-    lo: REL_TOL.lo,
-    hi: REL_TOL.hi,
-    loOpen: REL_TOL.loOpen,
-    hiOpen: REL_TOL.hiOpen,
-    unit: unitKey(REL_TOL.unit),
-  },
-  specDefault: REL_TOL.default,
-});
+)
+  .flatMap((f) => {
+    const s = inputSetting(f);
+    return f.path === "dt_s" ? [s, { ...s, field: "graded_dt_s" }] : [s];
+  })
+  .concat({
+    field: "rel_tol",
+    range: {
+      lo: REL_TOL.lo,
+      hi: REL_TOL.hi,
+      loOpen: REL_TOL.loOpen,
+      hiOpen: REL_TOL.hiOpen,
+      unit: unitKey(REL_TOL.unit),
+    },
+    specDefault: REL_TOL.default,
+  });
 
 /** The form: each setting's text as typed ("" = not set, the student's value or the default counts). */
 export type SettingsForm = Record<string, string>;
